@@ -1,0 +1,2 @@
+add_executable(mmpsSolver mmpsSolver/mmpsSolver.cpp)
+target_link_libraries(mmpsSolver PRIVATE mmpsLib)

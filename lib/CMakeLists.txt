@@ -1,0 +1,15 @@
+add_library(mmpsLib
+  caseIO/Dictionary.cpp
+  caseIO/CaseSettings.cpp
+  core/Application.cpp
+  neighbours/CellGrid.cpp
+  output/ParticleIO.cpp
+  preprocessing/ParticleGenerator.cpp
+  pressure/PressurePoisson.cpp
+  timeStepping/SemiImplicitSolver.cpp
+)
+target_include_directories(mmpsLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
+                                   PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(mmpsLib PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp ${VTK_LIBRARIES}
+                              PRIVATE ${SUITESPARSE_LIBRARIES})
+target_compile_options(mmpsLib PRIVATE -Wall -Wextra)

@@ -1,0 +1,285 @@
+#include "caseIO/CaseSettings.hpp"
+
+#include "caseIO/Dictionary.hpp"
+#include "core/Error.hpp"
+
+#include <cmath>
+
+namespace mmps {
+
+const char* toString(BoundaryType b) { return b == BoundaryType::noSlip ? "noSlip" : "freeSlip"; }
+
+int PhysicalProperties::phaseIndex(const std::string& name) const {
+    for (std::size_t i = 0; i < phases.size(); ++i)
+        if (phases[i].name == name) return int(i);
+    return -1;
+}
+
+namespace {
+
+double positive(const DictEntry& d, const std::string& key) {
+    const double v = d.at(key).asDouble();
+    if (!(v > 0) || !std::isfinite(v)) d.at(key).fail("expected a number > 0, got " + std::to_string(v));
+    return v;
+}
+double nonNegative(const DictEntry& d, const std::string& key) {
+    const double v = d.at(key).asDouble();
+    if (!(v >= 0) || !std::isfinite(v)) d.at(key).fail("expected a number >= 0, got " + std::to_string(v));
+    return v;
+}
+double positiveOr(const DictEntry& d, const std::string& key, double def) {
+    if (!d.has(key)) return d.get(key, def);
+    return positive(d, key);
+}
+double fractionOr(const DictEntry& d, const std::string& key, double def) {
+    const double v = d.get(key, def);
+    if (!(v > 0 && v <= 1)) d.at(key).fail("expected a number in (0, 1], got " + std::to_string(v));
+    return v;
+}
+std::vector<double> vectorOfDim(const DictEntry& d, int dimension, const std::string& what) {
+    std::vector<double> v = d.asVector();
+    if (int(v.size()) != dimension)
+        d.fail("expected " + std::to_string(dimension) + " components (" + what + "), got " +
+               std::to_string(v.size()));
+    for (double x : v)
+        if (!std::isfinite(x)) d.fail("expected finite numbers");
+    return v;
+}
+
+} // namespace
+
+PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimension) {
+    const DictEntry d = readDictionary(caseDir, "constant/physicalProperties");
+    d.allowKeys({"gravity", "phases", "surfaceTension"});
+    PhysicalProperties p;
+    p.gravity = vectorOfDim(d.at("gravity"), dimension,
+                            "the case is " + std::to_string(dimension) + "D, from the domain in system/generateDict");
+    const DictEntry phases = d.at("phases");
+    phases.requireMap();
+    for (const auto& [name, e] : phases.entries()) {
+        e.requireMap();
+        e.allowKeys({"rho", "mu", "compressible"});
+        Phase ph;
+        ph.name = name;
+        ph.rho = positive(e, "rho");
+        ph.mu = nonNegative(e, "mu");
+        ph.compressible = e.get("compressible", false);
+        p.phases.push_back(ph);
+    }
+    if (p.phases.empty()) phases.fail("expected at least one phase, e.g. water: {rho: 1000, mu: 1e-3}");
+    if (d.has("surfaceTension")) {
+        const DictEntry st = d.at("surfaceTension");
+        if (!st.isSequence()) st.fail("expected a list of {between: [phaseA, phaseB], sigma: value}");
+        for (std::size_t i = 0; i < st.size(); ++i) {
+            const DictEntry e = st[i];
+            e.requireMap();
+            e.allowKeys({"between", "sigma"});
+            const DictEntry between = e.at("between");
+            if (!between.isSequence() || between.size() != 2) between.fail("expected two phase names [a, b]");
+            SurfaceTensionPair pair;
+            pair.phaseA = p.phaseIndex(between[0].asString());
+            pair.phaseB = p.phaseIndex(between[1].asString());
+            for (int k = 0; k < 2; ++k)
+                if ((k == 0 ? pair.phaseA : pair.phaseB) < 0)
+                    between[k].fail("unknown phase '" + between[k].asString() + "'; phases are listed under 'phases'");
+            if (pair.phaseA == pair.phaseB) between.fail("expected two different phases");
+            pair.sigma = nonNegative(e, "sigma");
+            p.surfaceTension.push_back(pair);
+        }
+    }
+    return p;
+}
+
+SchemeSettings readSchemes(const std::string& caseDir) {
+    const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
+    d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision"});
+    SchemeSettings s;
+    s.reGradient = positiveOr(d, "reGradient", s.reGradient);
+    s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
+    for (const char* k : {"reGradient", "reLaplacian"}) {
+        const double v = std::string(k) == "reGradient" ? s.reGradient : s.reLaplacian;
+        if (v < 1.5 || v > 6.0) d.at(k).fail("expected a radius between 1.5 and 6 particle spacings");
+    }
+    s.gamma = d.get("gamma", s.gamma);
+    if (!(s.gamma >= 0 && s.gamma <= 1)) d.at("gamma").fail("expected a number in [0, 1]");
+
+    const DictEntry fsRoot = d.has("freeSurface") ? d.at("freeSurface") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "freeSurface");
+    fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});
+    s.surfaceDensityRatio = fractionOr(fsRoot, "densityRatio", s.surfaceDensityRatio);
+    s.surfaceNeighbourRatio = fractionOr(fsRoot, "neighbourRatio", s.surfaceNeighbourRatio);
+    s.surfaceSplashRatio = fractionOr(fsRoot, "splashRatio", s.surfaceSplashRatio);
+    if (s.surfaceSplashRatio > s.surfaceDensityRatio)
+        fsRoot.fail("splashRatio must not exceed densityRatio");
+
+    const DictEntry pg = d.has("pressureGradient") ? d.at("pressureGradient") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "pressureGradient");
+    pg.allowKeys({"stabilisingTerm"});
+    s.stabilisingTerm = pg.get("stabilisingTerm", s.stabilisingTerm);
+
+    const DictEntry col = d.has("collision") ? d.at("collision") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "collision");
+    col.allowKeys({"enabled", "alpha", "epsilon"});
+    s.collision = col.get("enabled", s.collision);
+    s.collisionAlpha = fractionOr(col, "alpha", s.collisionAlpha);
+    s.collisionEpsilon = col.get("epsilon", s.collisionEpsilon);
+    if (!(s.collisionEpsilon >= 0 && s.collisionEpsilon <= 1)) col.at("epsilon").fail("expected a number in [0, 1]");
+    return s;
+}
+
+GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProperties* physics) {
+    const DictEntry d = readDictionary(caseDir, "system/generateDict");
+    d.allowKeys({"spacing", "domain", "boundary", "regions"});
+    GenerateSettings g;
+    g.spacing = positive(d, "spacing");
+    const DictEntry dom = d.at("domain");
+    dom.requireMap();
+    dom.allowKeys({"min", "max"});
+    g.domainMin = dom.at("min").asVector();
+    if (g.domainMin.size() != 2 && g.domainMin.size() != 3)
+        dom.at("min").fail("expected 2 (2D) or 3 (3D) components");
+    g.dimension = int(g.domainMin.size());
+    g.domainMax = vectorOfDim(dom.at("max"), g.dimension, "as many as domain.min");
+    const char* axes = "xyz";
+    for (int k = 0; k < g.dimension; ++k) {
+        const double L = g.domainMax[k] - g.domainMin[k];
+        if (!(L > 0)) dom.at("max").fail(std::string("expected max > min along ") + axes[k]);
+        if (L < 4 * g.spacing)
+            d.at("spacing").fail(std::string("too coarse: the domain is less than 4 spacings along ") + axes[k]);
+        if (L / g.spacing > 1e5) d.at("spacing").fail("too fine: more than 1e5 particles along one axis");
+    }
+
+    const std::vector<std::string> sideNames = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    if (d.has("boundary")) {
+        const DictEntry b = d.at("boundary");
+        b.requireMap();
+        b.allowKeys(std::vector<std::string>(sideNames.begin(), sideNames.begin() + 2 * g.dimension));
+    }
+    const DictEntry b = d.has("boundary") ? d.at("boundary") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "boundary");
+    for (int k = 0; k < g.dimension; ++k)
+        for (int s = 0; s < 2; ++s) {
+            const std::string t = b.getChoice(sideNames[2 * k + s], "noSlip", {"noSlip", "freeSlip"});
+            g.boundary[k][s] = t == "noSlip" ? BoundaryType::noSlip : BoundaryType::freeSlip;
+        }
+
+    const DictEntry regs = d.at("regions");
+    if (!regs.isSequence() || regs.size() == 0)
+        regs.fail("expected a list of regions, e.g. - {type: box, min: [0, 0], max: [1, 1], phase: water}");
+    const double tol = 1e-9 * (g.domainMax[0] - g.domainMin[0]) + 1e-12;
+    for (std::size_t i = 0; i < regs.size(); ++i) {
+        const DictEntry e = regs[i];
+        e.requireMap();
+        Region r;
+        r.where = e.path();
+        r.line = e.line();
+        r.type = e.at("type").asChoice({"box", "circle", "sphere", "cylinder"});
+        const std::string dimName = std::to_string(g.dimension) + "D";
+        std::vector<double> lo(g.dimension), hi(g.dimension); // bounding box, for the inside-domain check
+        if (r.type == "box") {
+            e.allowKeys({"type", "min", "max", "phase", "velocity", "empty"});
+            r.min = vectorOfDim(e.at("min"), g.dimension, "the case is " + dimName);
+            r.max = vectorOfDim(e.at("max"), g.dimension, "the case is " + dimName);
+            for (int k = 0; k < g.dimension; ++k)
+                if (!(r.max[k] > r.min[k])) e.at("max").fail("expected max > min in every component");
+            lo = r.min, hi = r.max;
+        } else if (r.type == "circle" || r.type == "sphere") {
+            if (r.type == "circle" && g.dimension != 2) e.at("type").fail("a circle is 2D; use sphere in a 3D case");
+            if (r.type == "sphere" && g.dimension != 3) e.at("type").fail("a sphere is 3D; use circle in a 2D case");
+            e.allowKeys({"type", "centre", "radius", "phase", "velocity", "empty"});
+            r.centre = vectorOfDim(e.at("centre"), g.dimension, "the case is " + dimName);
+            r.radius = positive(e, "radius");
+            for (int k = 0; k < g.dimension; ++k) lo[k] = r.centre[k] - r.radius, hi[k] = r.centre[k] + r.radius;
+        } else {
+            if (g.dimension != 3) e.at("type").fail("a cylinder is 3D; use box or circle in a 2D case");
+            e.allowKeys({"type", "base", "axis", "radius", "phase", "velocity", "empty"});
+            r.base = vectorOfDim(e.at("base"), 3, "the case is 3D");
+            r.axis = vectorOfDim(e.at("axis"), 3, "the case is 3D");
+            r.radius = positive(e, "radius");
+            double len2 = 0;
+            for (double a : r.axis) len2 += a * a;
+            if (!(len2 > 0)) e.at("axis").fail("expected a non-zero axis vector (its length is the height)");
+            const double len = std::sqrt(len2);
+            for (int k = 0; k < 3; ++k) {
+                const double top = r.base[k] + r.axis[k];
+                const double ext = r.radius * std::sqrt(std::max(0.0, 1 - r.axis[k] * r.axis[k] / len2));
+                lo[k] = std::min(r.base[k], top) - ext;
+                hi[k] = std::max(r.base[k], top) + ext;
+            }
+            (void)len;
+        }
+        for (int k = 0; k < g.dimension; ++k)
+            if (lo[k] < g.domainMin[k] - tol || hi[k] > g.domainMax[k] + tol)
+                e.fail(std::string("region reaches outside the domain (or into its walls) along ") + axes[k] +
+                       "; keep it inside domain.min/max");
+        r.empty = e.get("empty", false);
+        if (r.empty) {
+            if (e.has("phase")) e.at("phase").fail("an empty region takes no phase");
+        } else {
+            const DictEntry ph = e.at("phase");
+            const std::string name = ph.asString();
+            if (physics) {
+                r.phase = physics->phaseIndex(name);
+                if (r.phase < 0) ph.fail("unknown phase '" + name + "'; phases are defined in constant/physicalProperties");
+            }
+        }
+        r.velocity = e.has("velocity") ? vectorOfDim(e.at("velocity"), g.dimension, "the case is " + dimName)
+                                       : std::vector<double>(g.dimension, 0.0);
+        g.regions.push_back(r);
+    }
+    return g;
+}
+
+int readDimension(const std::string& caseDir) {
+    const DictEntry d = readDictionary(caseDir, "system/generateDict");
+    const DictEntry min = d.at("domain").at("min");
+    const std::size_t n = min.asVector().size();
+    if (n != 2 && n != 3) min.fail("expected 2 (2D) or 3 (3D) components");
+    return int(n);
+}
+
+ControlSettings readControlDict(const std::string& caseDir) {
+    const DictEntry d = readDictionary(caseDir, "system/controlDict");
+    d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "backend", "threads",
+                 "logInterval"});
+    ControlSettings c;
+    c.endTime = nonNegative(d, "endTime");
+    c.deltaT = positive(d, "deltaT");
+    c.writeInterval = positive(d, "writeInterval");
+    c.maxCourant = positiveOr(d, "maxCourant", c.maxCourant);
+    if (c.maxCourant > 1) d.at("maxCourant").fail("expected a number in (0, 1]");
+    c.maxDiffusion = positiveOr(d, "maxDiffusion", c.maxDiffusion);
+    if (c.maxDiffusion > 0.5) d.at("maxDiffusion").fail("expected a number in (0, 0.5]");
+    c.backend = d.getChoice("backend", c.backend, {"cpu", "cuda", "auto"});
+    c.threads = d.get("threads", c.threads);
+    if (c.threads < 0) d.at("threads").fail("expected 0 (all cores) or a positive number of threads");
+    c.logInterval = positiveOr(d, "logInterval", c.logInterval);
+    if (c.deltaT > c.endTime && c.endTime > 0)
+        d.at("deltaT").fail("deltaT is larger than endTime; expected deltaT <= endTime");
+    return c;
+}
+
+SolutionSettings readSolution(const std::string& caseDir) {
+    const DictEntry d = readDictionary(caseDir, "system/mpsSolution");
+    d.allowKeys({"pressure"});
+    SolutionSettings s;
+    const DictEntry p = d.has("pressure") ? d.at("pressure") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "pressure");
+    p.allowKeys({"solver", "preconditioner", "tolerance", "maxIter"});
+    s.solver = p.getChoice("solver", s.solver, {"CG", "CHOLMOD"});
+    s.preconditioner = p.getChoice("preconditioner", s.preconditioner, {"incompleteCholesky", "diagonal", "none"});
+    s.tolerance = positiveOr(p, "tolerance", s.tolerance);
+    if (s.tolerance >= 1) p.at("tolerance").fail("expected a relative tolerance < 1, e.g. 1e-8");
+    s.maxIter = p.get("maxIter", s.maxIter);
+    if (s.maxIter < 1) p.at("maxIter").fail("expected a positive number of iterations");
+    return s;
+}
+
+CaseSettings readCase(const std::string& caseDir) {
+    CaseSettings c;
+    c.caseDir = caseDir;
+    // generateDict first: its domain fixes the dimension that the gravity vector must match.
+    c.physics = readPhysicalProperties(caseDir, readDimension(caseDir));
+    c.generate = readGenerateDict(caseDir, &c.physics);
+    c.control = readControlDict(caseDir);
+    c.schemes = readSchemes(caseDir);
+    c.solution = readSolution(caseDir);
+    return c;
+}
+
+} // namespace mmps

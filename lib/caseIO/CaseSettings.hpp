@@ -1,0 +1,112 @@
+// The settings of a case, read and checked from its five dictionaries.
+// Each struct documents its keys; the README's dictionary reference lists the same keys and defaults.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+enum class BoundaryType { noSlip, freeSlip };
+
+// system/controlDict
+struct ControlSettings {
+    double endTime = 0;        // required, >= 0
+    double deltaT = 0;         // required, > 0: the largest time step
+    double writeInterval = 0;  // required, > 0: simulated time between written time directories
+    double maxCourant = 0.2;   // dt <= maxCourant l0 / |u|max
+    double maxDiffusion = 0.1; // dt <= maxDiffusion l0^2 / nu_max (explicit viscosity)
+    std::string backend = "cpu"; // cpu | cuda | auto
+    int threads = 0;             // 0: all cores
+    double logInterval = 2.0;    // wall seconds between progress lines
+};
+
+// system/mpsSchemes
+struct SchemeSettings {
+    double reGradient = 2.1;   // r_e / l0 of number density, gradient and divergence (Eqs. 5, 6)
+    double reLaplacian = 3.1;  // r_e / l0 of the Laplacian (Eqs. 4, 7, 13)
+    double gamma = 0.01;       // blending of the mixed PPE source term, Eq. (10)
+    // Free-surface detection, documented in freeSurface.hpp
+    double surfaceDensityRatio = 0.97;
+    double surfaceNeighbourRatio = 0.85;
+    double surfaceSplashRatio = 0.8;
+    bool stabilisingTerm = true; // the P'_min term of Eq. (12)
+    bool collision = true;       // Eqs. (20)-(21)
+    double collisionAlpha = 0.85;
+    double collisionEpsilon = 0.2;
+};
+
+// system/mpsSolution
+struct SolutionSettings {
+    std::string solver = "CG";                          // CG | CHOLMOD
+    std::string preconditioner = "incompleteCholesky";  // incompleteCholesky | diagonal | none (CG only)
+    double tolerance = 1e-8;                            // relative residual |b - A x| / |b|
+    int maxIter = 2000;
+};
+
+struct Region {
+    std::string type;             // box | circle | sphere | cylinder
+    std::vector<double> min, max; // box
+    std::vector<double> centre;   // circle, sphere
+    std::vector<double> base, axis; // cylinder: base centre, axis vector (its length is the height)
+    double radius = 0;
+    bool empty = false;           // empty: removes particles (a free surface above the fluid)
+    int phase = -1;               // index into PhysicalProperties::phases
+    std::vector<double> velocity; // initial velocity
+    std::string where;            // "regions[i]" for messages
+    int line = 0;
+};
+
+// system/generateDict
+struct GenerateSettings {
+    int dimension = 2;
+    double spacing = 0;                 // l0, required > 0
+    std::vector<double> domainMin, domainMax;
+    BoundaryType boundary[3][2] = {{BoundaryType::noSlip, BoundaryType::noSlip},
+                                   {BoundaryType::noSlip, BoundaryType::noSlip},
+                                   {BoundaryType::noSlip, BoundaryType::noSlip}};
+    std::vector<Region> regions;
+};
+
+struct Phase {
+    std::string name;
+    double rho = 0;
+    double mu = 0;
+    bool compressible = false;
+};
+
+struct SurfaceTensionPair {
+    int phaseA = -1, phaseB = -1;
+    double sigma = 0;
+};
+
+// constant/physicalProperties
+struct PhysicalProperties {
+    std::vector<double> gravity;
+    std::vector<Phase> phases; // document order: a particle's phase is its index here
+    std::vector<SurfaceTensionPair> surfaceTension;
+    int phaseIndex(const std::string& name) const;
+};
+
+struct CaseSettings {
+    std::string caseDir;
+    ControlSettings control;
+    SchemeSettings schemes;
+    SolutionSettings solution;
+    GenerateSettings generate;
+    PhysicalProperties physics;
+};
+
+// Readers: each checks its keys, types and ranges and throws InputError naming file and key.
+PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimension);
+SchemeSettings readSchemes(const std::string& caseDir);
+GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProperties* phases);
+ControlSettings readControlDict(const std::string& caseDir);
+// The case's dimension: the length of domain.min in system/generateDict.
+int readDimension(const std::string& caseDir);
+SolutionSettings readSolution(const std::string& caseDir);
+// Reads all five dictionaries (the solver's view of a case).
+CaseSettings readCase(const std::string& caseDir);
+
+const char* toString(BoundaryType b);
+
+} // namespace mmps

@@ -1,0 +1,31 @@
+// What every mmps app shares: "-case DIR" and other options, the header, and one-line errors.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+class Arguments {
+public:
+    // `options` lists the flags that take a value (e.g. "-case"); `switches` those that do not.
+    Arguments(int argc, char** argv, const std::vector<std::string>& options, const std::vector<std::string>& switches,
+              const std::string& usage);
+    std::string get(const std::string& flag, const std::string& def = "") const;
+    bool has(const std::string& flag) const { return values_.count(flag) > 0; }
+    const std::vector<std::string>& positional() const { return positional_; }
+    std::string caseDir() const { return get("-case", "."); }
+
+private:
+    std::map<std::string, std::string> values_;
+    std::vector<std::string> positional_;
+};
+
+// Prints the header (app, version, git revision, case, threads).
+void printHeader(const std::string& app, const std::string& caseDir);
+
+// Runs body; InputError and SolverError end with "app: error: <message>" and exit code 1.
+int runApplication(const std::string& app, const std::function<int()>& body);
+
+} // namespace mmps

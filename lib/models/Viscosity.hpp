@@ -1,0 +1,58 @@
+// Viscous acceleration of a fluid particle with the harmonic-mean interparticle viscosity.
+#pragma once
+#include "operators/Kernel.hpp"
+#include "operators/ParticleView.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace mmps {
+
+MMPS_HD double harmonicViscosity(double mi, double mj) {
+    return mi + mj > 0 ? 2.0 * mi * mj / (mi + mj) : 0.0;
+}
+
+// Eq. (4): F^V_i / rho_i = 2D/(n0 lambda rho_i) sum_j 2 mu_i mu_j/(mu_i + mu_j) (u_j - u_i) W(r_ij, r_e).
+// Walls and dummies do not enter; mirror particles replace them: every fluid particle j has a mirror
+// across each nearby wall plane (and across pairs/triples of planes in corners) whose velocity is
+// Eq. (22) (freeSlip: normal component reversed) or Eq. (23) (noSlip: whole velocity reversed), walls at rest.
+// |x_i - mirror(x_j)| = |mirror(x_i) - x_j|, so the mirrors near i are found by searching around mirror(x_i).
+template <int D>
+MMPS_HD Vec<D> viscousAcceleration(int i, const ParticleView<D>& p, const MpsConstants& c, const BoxWalls<D>& walls) {
+    const double re = c.reL;
+    const Vec<D> xi = p.position[i];
+    const Vec<D> ui = p.velocity[i];
+    Vec<D> sum = Vec<D>::zero();
+    // Walls within re of particle i: bit 2k+s for side s (0 lower, 1 upper) of axis k.
+    int near[D];  // per axis: -1 none, 0 lower wall, 1 upper wall
+    for (int k = 0; k < D; ++k) {
+        near[k] = -1;
+        if (xi[k] - walls.lower[k] < re) near[k] = 0;
+        else if (walls.upper[k] - xi[k] < re) near[k] = 1;
+    }
+    // Every subset of the nearby walls: the empty subset is the real neighbours, others their mirrors.
+    for (int mask = 0; mask < (1 << D); ++mask) {
+        bool valid = true;
+        Vec<D> xm = xi;
+        double sign[D];
+        for (int k = 0; k < D; ++k) {
+            sign[k] = 1.0;
+        }
+        for (int k = 0; k < D && valid; ++k) {
+            if (!(mask & (1 << k))) continue;
+            if (near[k] < 0) { valid = false; break; }
+            const double plane = near[k] == 0 ? walls.lower[k] : walls.upper[k];
+            xm[k] = 2.0 * plane - xm[k];
+            // Reflection across the plane normal to k: component k is normal, the others tangential.
+            for (int m = 0; m < D; ++m) sign[m] *= (m == k) ? -1.0 : walls.tangentialSign[k][near[k]];
+        }
+        if (!valid) continue;
+        p.grid.forEachNear(p.position, xm, re, [&](int j, const Vec<D>&, double r) {
+            if (p.kind[j] != fluidKind || (mask == 0 && j == i)) return;
+            Vec<D> uj = p.velocity[j];
+            for (int m = 0; m < D; ++m) uj[m] *= sign[m];
+            sum += (uj - ui) * (harmonicViscosity(p.mu[i], p.mu[j]) * kernelWeight(r, re));
+        });
+    }
+    return sum * (2.0 * D / (c.n0L * c.lambdaL * p.rho[i]));
+}
+
+} // namespace mmps

@@ -1,0 +1,57 @@
+// The MPS particle interaction models, Eqs. (5)-(8), as per-particle functions.
+// `include(j)` selects the neighbours that take part (e.g. no dummy particles in the pressure gradient).
+#pragma once
+#include "operators/Kernel.hpp"
+#include "operators/ParticleView.hpp"
+
+namespace mmps {
+
+// Particle number density n_i = sum_{j != i} W(r_ij, r_e), over all particles (dummies included).
+template <int D>
+MMPS_HD double numberDensity(int i, const ParticleView<D>& p, double re, int* neighbourCount = nullptr) {
+    double n = 0;
+    int count = 0;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double r) {
+        if (j == i) return;
+        n += kernelWeight(r, re);
+        ++count;
+    });
+    if (neighbourCount) *neighbourCount = count;
+    return n;
+}
+
+// Eq. (5): <grad phi>_i = D/n0 sum (phi_j - phi_i) r_ij / |r_ij|^2 W.
+template <int D, class Include>
+MMPS_HD Vec<D> gradient(int i, const ParticleView<D>& p, const double* phi, double re, double n0, Include include) {
+    Vec<D> g = Vec<D>::zero();
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
+        if (j == i || !include(j) || r <= 0) return;
+        g += d * ((phi[j] - phi[i]) / (r * r) * kernelWeight(r, re));
+    });
+    return g * (double(D) / n0);
+}
+
+// Eq. (6): <div Phi>_i = D/n0 sum (Phi_j - Phi_i).r_ij / |r_ij|^2 W.
+template <int D, class Include>
+MMPS_HD double divergence(int i, const ParticleView<D>& p, const Vec<D>* phi, double re, double n0, Include include) {
+    double s = 0;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
+        if (j == i || !include(j) || r <= 0) return;
+        s += dot(phi[j] - phi[i], d) / (r * r) * kernelWeight(r, re);
+    });
+    return s * (double(D) / n0);
+}
+
+// Eq. (7): <lap phi>_i = 2D/(n0 lambda) sum (phi_j - phi_i) W.
+template <int D, class Include>
+MMPS_HD double laplacian(int i, const ParticleView<D>& p, const double* phi, double re, double n0, double lambda,
+                         Include include) {
+    double s = 0;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double r) {
+        if (j == i || !include(j)) return;
+        s += (phi[j] - phi[i]) * kernelWeight(r, re);
+    });
+    return s * (2.0 * D / (n0 * lambda));
+}
+
+} // namespace mmps

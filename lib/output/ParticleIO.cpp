@@ -1,0 +1,189 @@
+#include "output/ParticleIO.hpp"
+
+#include "core/Error.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace mmps {
+
+std::string timeName(double t) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", t);
+    return buf;
+}
+
+template <int D>
+void writeParticles(const std::string& file, const ParticleSet<D>& ps, double time, const ExtraFields& extra) {
+    const vtkIdType n = vtkIdType(ps.size());
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        double x[3] = {0, 0, 0};
+        for (int k = 0; k < D; ++k) x[k] = ps.position[i][k];
+        points->SetPoint(i, x);
+    }
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(points);
+    // One vertex cell per particle, so that ParaView shows the particles in every representation.
+    vtkNew<vtkCellArray> cells;
+    cells->AllocateExact(n, n);
+    for (vtkIdType i = 0; i < n; ++i) cells->InsertNextCell(1, &i);
+    grid->SetCells(VTK_VERTEX, cells);
+
+    vtkNew<vtkTypeInt64Array> id;
+    id->SetName("id");
+    id->SetNumberOfValues(n);
+    vtkNew<vtkIntArray> phase, kind;
+    phase->SetName("phase"), kind->SetName("kind");
+    phase->SetNumberOfValues(n), kind->SetNumberOfValues(n);
+    vtkNew<vtkDoubleArray> velocity, pressure;
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    velocity->SetNumberOfTuples(n);
+    pressure->SetName("pressure");
+    pressure->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        id->SetValue(i, ps.id[i]);
+        phase->SetValue(i, ps.phase[i]);
+        kind->SetValue(i, ps.kind[i]);
+        double u[3] = {0, 0, 0};
+        for (int k = 0; k < D; ++k) u[k] = ps.velocity[i][k];
+        velocity->SetTuple(i, u);
+        pressure->SetValue(i, ps.pressure[i]);
+    }
+    vtkPointData* pd = grid->GetPointData();
+    pd->AddArray(id), pd->AddArray(phase), pd->AddArray(kind), pd->AddArray(velocity), pd->AddArray(pressure);
+    for (const auto& [name, values] : extra) {
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(name.c_str());
+        a->SetNumberOfValues(n);
+        for (vtkIdType i = 0; i < n; ++i) a->SetValue(i, (*values)[i]);
+        pd->AddArray(a);
+    }
+    vtkNew<vtkDoubleArray> timeValue;
+    timeValue->SetName("TimeValue");
+    timeValue->InsertNextValue(time);
+    grid->GetFieldData()->AddArray(timeValue);
+    vtkNew<vtkIntArray> dim;
+    dim->SetName("dimension");
+    dim->InsertNextValue(D);
+    grid->GetFieldData()->AddArray(dim);
+
+    const std::string tmp = file + ".tmp";
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetFileName(tmp.c_str());
+    writer->SetInputData(grid);
+    writer->SetDataModeToBinary();
+    writer->SetHeaderTypeToUInt64();
+    if (writer->Write() != 1) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw SolverError("cannot write '" + file + "' (disk full or directory not writable?); earlier results are intact");
+    }
+    std::error_code ec;
+    fs::rename(tmp, file, ec);
+    if (ec) throw SolverError("cannot move '" + tmp + "' to '" + file + "': " + ec.message());
+}
+
+template <int D>
+ParticleSet<D> readParticles(const std::string& file, double* time) {
+    if (!fs::exists(file)) throw InputError(file, "", 0, "file not found; run mmpsGenerate first");
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->GlobalWarningDisplayOff();
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    if (reader->GetErrorCode() != 0 || !grid || !grid->GetPoints())
+        throw InputError(file, "", 0, "not a readable VTK XML unstructured grid (truncated or corrupt?)");
+    const vtkIdType n = grid->GetNumberOfPoints();
+    vtkPointData* pd = grid->GetPointData();
+    auto array = [&](const char* name, int components) {
+        vtkDataArray* a = pd->GetArray(name);
+        if (!a) throw InputError(file, name, 0, "point array is missing");
+        if (a->GetNumberOfTuples() != n || a->GetNumberOfComponents() != components)
+            throw InputError(file, name, 0,
+                             "point array has " + std::to_string(a->GetNumberOfTuples()) + " tuples of " +
+                                 std::to_string(a->GetNumberOfComponents()) + " components; expected " +
+                                 std::to_string(n) + " of " + std::to_string(components));
+        return a;
+    };
+    vtkDataArray *id = array("id", 1), *phase = array("phase", 1), *kind = array("kind", 1);
+    vtkDataArray *velocity = array("velocity", 3), *pressure = array("pressure", 1);
+    ParticleSet<D> ps;
+    ps.resize(std::size_t(n));
+    for (vtkIdType i = 0; i < n; ++i) {
+        double x[3], u[3];
+        grid->GetPoint(i, x);
+        velocity->GetTuple(i, u);
+        for (int k = 0; k < D; ++k) ps.position[i][k] = x[k], ps.velocity[i][k] = u[k];
+        ps.id[i] = std::int64_t(id->GetTuple1(i));
+        ps.phase[i] = int(phase->GetTuple1(i));
+        ps.kind[i] = int(kind->GetTuple1(i));
+        ps.pressure[i] = pressure->GetTuple1(i);
+        if (ps.kind[i] < 0 || ps.kind[i] > 2)
+            throw InputError(file, "kind", 0, "particle " + std::to_string(ps.id[i]) + " has kind " +
+                                                  std::to_string(ps.kind[i]) + "; expected 0, 1 or 2");
+    }
+    if (time) {
+        *time = 0;
+        if (vtkDataArray* t = grid->GetFieldData()->GetArray("TimeValue")) *time = t->GetTuple1(0);
+    }
+    return ps;
+}
+
+std::vector<std::pair<std::string, double>> listTimes(const std::string& caseDir) {
+    std::vector<std::pair<std::string, double>> times;
+    if (!fs::is_directory(caseDir)) return times;
+    for (const auto& e : fs::directory_iterator(caseDir)) {
+        if (!e.is_directory()) continue;
+        const std::string name = e.path().filename().string();
+        char* end = nullptr;
+        const double t = std::strtod(name.c_str(), &end);
+        if (end == name.c_str() || *end != '\0' || !std::isfinite(t)) continue;
+        if (!fs::exists(e.path() / "particles.vtu")) continue;
+        times.emplace_back(name, t);
+    }
+    std::sort(times.begin(), times.end(), [](auto& a, auto& b) { return a.second < b.second; });
+    return times;
+}
+
+void writePvd(const std::string& caseDir) {
+    const std::string file = (fs::path(caseDir) / "particles.pvd").string();
+    const std::string tmp = file + ".tmp";
+    {
+        std::ofstream out(tmp);
+        out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
+        for (const auto& [name, t] : listTimes(caseDir))
+            out << "    <DataSet timestep=\"" << timeName(t) << "\" group=\"\" part=\"0\" file=\"" << name
+                << "/particles.vtu\"/>\n";
+        out << "  </Collection>\n</VTKFile>\n";
+        if (!out) throw SolverError("cannot write '" + file + "'");
+    }
+    fs::rename(tmp, file);
+}
+
+template void writeParticles<2>(const std::string&, const ParticleSet<2>&, double, const ExtraFields&);
+template void writeParticles<3>(const std::string&, const ParticleSet<3>&, double, const ExtraFields&);
+template ParticleSet<2> readParticles<2>(const std::string&, double*);
+template ParticleSet<3> readParticles<3>(const std::string&, double*);
+
+} // namespace mmps

@@ -1,0 +1,32 @@
+// Particle files of the output contract: T/particles.vtu (VTK XML, binary, Float64 points, z = 0 in 2D)
+// and the particles.pvd collection at the case root. Writes are atomic (temporary name, then rename).
+#pragma once
+#include "particles/ParticleSet.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+// OpenFOAM-like time directory name: 0, 0.05, 1.25, 1e-05.
+std::string timeName(double t);
+
+// Optional extra point arrays (e.g. numberDensity, freeSurface) written beside the contract's fields.
+using ExtraFields = std::map<std::string, const std::vector<double>*>;
+
+template <int D>
+void writeParticles(const std::string& file, const ParticleSet<D>& particles, double time,
+                    const ExtraFields& extra = {});
+
+// Reads a particles.vtu; a missing, truncated or inconsistent file is an InputError naming it.
+template <int D>
+ParticleSet<D> readParticles(const std::string& file, double* time = nullptr);
+
+// Rewrites caseDir/particles.pvd listing every time directory that holds a particles.vtu.
+void writePvd(const std::string& caseDir);
+
+// The written time directories of a case, sorted by time (name, value).
+std::vector<std::pair<std::string, double>> listTimes(const std::string& caseDir);
+
+} // namespace mmps

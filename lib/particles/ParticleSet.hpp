@@ -1,0 +1,60 @@
+// Particle data as a structure of arrays: each field is one contiguous array, so that the same data
+// feeds the OpenMP loops and (later) the CUDA kernels. Fields that only live during a step
+// (number density, predicted velocity, ...) belong to the solver, not here.
+#pragma once
+#include "core/Vec.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mmps {
+
+// kind: what a particle is. Walls carry pressure; dummies only complete the number density.
+enum Kind : int { fluidKind = 0, wallKind = 1, dummyKind = 2 };
+
+template <int D>
+struct ParticleSet {
+    std::vector<Vec<D>> position;
+    std::vector<Vec<D>> velocity;
+    std::vector<double> pressure;
+    std::vector<std::int64_t> id;  // stable across reordering and restarts
+    std::vector<int> phase;        // index into physicalProperties phases; -1 for wall and dummy
+    std::vector<int> kind;
+
+    std::size_t size() const { return position.size(); }
+
+    void add(const Vec<D>& x, const Vec<D>& u, int phaseIndex, int kindValue) {
+        id.push_back(std::int64_t(position.size()));
+        position.push_back(x);
+        velocity.push_back(u);
+        pressure.push_back(0.0);
+        phase.push_back(phaseIndex);
+        kind.push_back(kindValue);
+    }
+
+    void resize(std::size_t n) {
+        position.resize(n), velocity.resize(n), pressure.resize(n), id.resize(n), phase.resize(n), kind.resize(n);
+    }
+
+    // Apply a permutation: new[i] = old[order[i]].
+    void reorder(const std::vector<int>& order) {
+        permute(position, order), permute(velocity, order), permute(pressure, order);
+        permute(id, order), permute(phase, order), permute(kind, order);
+    }
+
+    std::size_t count(int kindValue) const {
+        std::size_t c = 0;
+        for (int k : kind) c += (k == kindValue);
+        return c;
+    }
+
+private:
+    template <class T>
+    static void permute(std::vector<T>& v, const std::vector<int>& order) {
+        std::vector<T> out(v.size());
+        for (std::size_t i = 0; i < order.size(); ++i) out[i] = v[order[i]];
+        v.swap(out);
+    }
+};
+
+} // namespace mmps

@@ -1,0 +1,26 @@
+// Fills a case with particles from system/generateDict: a square/cubic lattice of spacing l0 inside
+// the domain box, regions assigning phases and velocities (later regions override earlier ones),
+// and wall plus dummy layers on every side of the box.
+#pragma once
+#include "caseIO/CaseSettings.hpp"
+#include "particles/ParticleSet.hpp"
+
+namespace mmps {
+
+// The lattice box actually used: the lower corner as given, each extent rounded to whole spacings.
+struct LatticeBox {
+    int dimension = 2;
+    double spacing = 0;
+    double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0};
+    int cells[3] = {1, 1, 1};  // fluid lattice sites per axis
+    int wallLayers = 0;        // one wall layer plus the dummy layers
+};
+
+// Wall layers: one layer of wall particles (they carry pressure) plus dummy layers so that every wall
+// particle has the full number-density support of radius reGradient.
+LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s);
+
+template <int D>
+ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& box);
+
+} // namespace mmps

@@ -1,0 +1,388 @@
+#include "timeStepping/SemiImplicitSolver.hpp"
+
+#include "backends/CpuLauncher.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "models/PressureGradient.hpp"
+#include "models/Viscosity.hpp"
+#include "operators/MpsOperators.hpp"
+#include "output/ParticleIO.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace fs = std::filesystem;
+
+namespace mmps {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct ScopedTimer {
+    double& acc;
+    Clock::time_point t0 = Clock::now();
+    explicit ScopedTimer(double& a) : acc(a) {}
+    ~ScopedTimer() { acc += seconds(t0, Clock::now()); }
+};
+
+std::string formatDuration(double s) {
+    char buf[64];
+    if (s < 60) std::snprintf(buf, sizeof buf, "%.0fs", s);
+    else if (s < 3600) std::snprintf(buf, sizeof buf, "%dm%02ds", int(s) / 60, int(s) % 60);
+    else std::snprintf(buf, sizeof buf, "%dh%02dm", int(s) / 3600, (int(s) % 3600) / 60);
+    return buf;
+}
+} // namespace
+
+std::string ActiveModels::describe() const {
+    std::string s;
+    auto add = [&](bool on, const char* name) {
+        if (on) s += std::string(s.empty() ? "" : ", ") + name;
+    };
+    add(gravity, "gravity");
+    add(viscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
+    s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
+    add(freeSurface, "free-surface detection");
+    s += ", pressure gradient (Eq. 12";
+    s += stabilisingTerm ? " with stabilising term)" : ")";
+    add(collision, "collision (Eqs. 20-21)");
+    return s;
+}
+
+template <int D>
+SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> particles, double startTime)
+    : s_(s), ps_(std::move(particles)), ppe_(s.solution), time_(startTime) {
+    const GenerateSettings& g = s_.generate;
+    box_ = latticeBox(g, s_.schemes);
+    const double l0 = g.spacing;
+    c_.l0 = l0;
+    const LatticeConstants kg = latticeConstants(D, l0, s_.schemes.reGradient * l0);
+    const LatticeConstants kl = latticeConstants(D, l0, s_.schemes.reLaplacian * l0);
+    c_.reG = kg.re, c_.n0G = kg.n0, c_.neighboursG = kg.neighbours;
+    c_.reL = kl.re, c_.n0L = kl.n0, c_.lambdaL = kl.lambda;
+
+    for (int k = 0; k < D; ++k) {
+        walls_.lower[k] = box_.lower[k];
+        walls_.upper[k] = box_.upper[k];
+        for (int side = 0; side < 2; ++side)
+            walls_.tangentialSign[k][side] = g.boundary[k][side] == BoundaryType::noSlip ? -1.0 : 1.0;
+    }
+    surfaceCriterion_ = {s_.schemes.surfaceSplashRatio, s_.schemes.surfaceDensityRatio, s_.schemes.surfaceNeighbourRatio};
+    collision_ = {s_.schemes.collisionAlpha * l0, s_.schemes.collisionEpsilon};
+    double g2 = 0;
+    for (int k = 0; k < D; ++k) gravity_[k] = s_.physics.gravity[k], g2 += gravity_[k] * gravity_[k];
+
+    // Models this scene needs.
+    std::vector<char> phasePresent(s_.physics.phases.size(), 0);
+    for (std::size_t i = 0; i < ps_.size(); ++i) {
+        if (ps_.kind[i] != fluidKind) continue;
+        if (ps_.phase[i] < 0 || ps_.phase[i] >= int(phasePresent.size()))
+            throw InputError("0/particles.vtu", "phase", 0,
+                             "particle " + std::to_string(ps_.id[i]) + " has phase " + std::to_string(ps_.phase[i]) +
+                                 " but constant/physicalProperties lists " + std::to_string(phasePresent.size()) +
+                                 " phases; re-run mmpsGenerate");
+        phasePresent[ps_.phase[i]] = 1;
+    }
+    for (std::size_t k = 0; k < phasePresent.size(); ++k) {
+        const Phase& ph = s_.physics.phases[k];
+        if (!phasePresent[k]) continue;
+        if (ph.mu > 0) models_.viscosity = true;
+        maxKinematicViscosity_ = std::max(maxKinematicViscosity_, ph.mu / ph.rho);
+    }
+    models_.gravity = g2 > 0;
+    models_.stabilisingTerm = s_.schemes.stabilisingTerm;
+    models_.collision = s_.schemes.collision;
+    const std::size_t fluid = ps_.count(fluidKind);
+    if (fluid == 0) throw InputError("0/particles.vtu", "", 0, "the case has no fluid particles; check the regions of system/generateDict");
+    std::size_t sites = 1;
+    for (int k = 0; k < D; ++k) sites *= std::size_t(box_.cells[k]);
+    models_.freeSurface = fluid < sites;
+    bool compressible = false;
+    for (const Phase& ph : s_.physics.phases) compressible = compressible || ph.compressible;
+    if (!models_.freeSurface && !compressible)
+        throw InputError("constant/physicalProperties", "phases", 0,
+                         "the incompressible fluid fills the closed box, so its pressure level is undefined; "
+                         "leave part of the box empty (an empty region in system/generateDict)");
+    int phasesPresent = 0;
+    for (char c : phasePresent) phasesPresent += c;
+    if (phasesPresent > 1)
+        log::warning("several phases are present; density smoothing, surface tension and the compressible "
+                     "term are not part of this version, so the flow is solved as variable-density IMPS");
+
+    // The neighbour grid covers the box, its wall layers and one spacing of margin.
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) {
+        lo[k] = box_.lower[k] - (box_.wallLayers + 1) * l0;
+        hi[k] = box_.upper[k] + (box_.wallLayers + 1) * l0;
+    }
+    grid_ = std::make_unique<CellGrid<D>>(lo, hi, std::max(c_.reG, c_.reL));
+    updateMaterial();
+}
+
+template <int D>
+void SemiImplicitSolver<D>::updateMaterial() {
+    const std::size_t n = ps_.size();
+    rho_.resize(n), mu_.resize(n);
+    double rhoWall = 0, muWall = 0;
+    for (const Phase& ph : s_.physics.phases)
+        if (ph.rho > rhoWall) rhoWall = ph.rho, muWall = ph.mu;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (ps_.kind[i] == fluidKind) {
+            const Phase& ph = s_.physics.phases[ps_.phase[i]];
+            rho_[i] = ph.rho, mu_[i] = ph.mu;
+        } else {
+            rho_[i] = rhoWall, mu_[i] = muWall;
+        }
+    }
+}
+
+template <int D>
+ParticleView<D> SemiImplicitSolver<D>::view(const std::vector<Vec<D>>& velocity) const {
+    ParticleView<D> v;
+    v.n = int(ps_.size());
+    v.position = ps_.position.data();
+    v.velocity = velocity.data();
+    v.pressure = ps_.pressure.data();
+    v.kind = ps_.kind.data();
+    v.phase = ps_.phase.data();
+    v.rho = rho_.data();
+    v.mu = mu_.data();
+    v.grid = grid_->view();
+    return v;
+}
+
+template <int D>
+std::string SemiImplicitSolver<D>::particleDescription(int i) const {
+    char buf[256];
+    std::string pos;
+    for (int k = 0; k < D; ++k) pos += (k ? ", " : "") + std::to_string(ps_.position[i][k]);
+    std::snprintf(buf, sizeof buf, "particle id %lld (kind %d, phase %d) at (%s)", (long long)ps_.id[i], ps_.kind[i],
+                  ps_.phase[i], pos.c_str());
+    return buf;
+}
+
+template <int D>
+void SemiImplicitSolver<D>::buildGrid(const char* stage) {
+    const int outside = grid_->build(ps_.position);
+    if (outside >= 0)
+        throw SolverError(particleDescription(outside) + " left the domain and its walls (" + stage +
+                          "); reduce deltaT or maxCourant in system/controlDict");
+}
+
+template <int D>
+double SemiImplicitSolver<D>::stableTimeStep() const {
+    const int n = int(ps_.size());
+    const double umax = std::sqrt(cpu::maxOver(n, [&](int i) { return norm2(ps_.velocity[i]); }));
+    const double l0 = c_.l0;
+    double dt = s_.control.deltaT;
+    if (umax > 0) dt = std::min(dt, s_.control.maxCourant * l0 / umax);
+    if (models_.viscosity && maxKinematicViscosity_ > 0)
+        dt = std::min(dt, s_.control.maxDiffusion * l0 * l0 / maxKinematicViscosity_);
+    // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
+    double g = std::sqrt(norm2(gravity_));
+    if (g > 0) dt = std::min(dt, std::sqrt(2.0 * s_.control.maxCourant * l0 / g));
+    return dt;
+}
+
+template <int D>
+void SemiImplicitSolver<D>::advance(double dt) {
+    const auto t0 = Clock::now();
+    const int n = int(ps_.size());
+    {
+        ScopedTimer t(timers_.neighbourSearch);
+        if (steps_ % 20 == 0) {  // keep neighbours close in memory
+            buildGrid("before the step");
+            ps_.reorder(grid_->cellOrder());
+            updateMaterial();
+        }
+        buildGrid("before the step");
+    }
+    uStar_.resize(n), uNew_.resize(n);
+
+    // Prediction: u* = u^n + dt (F^V/rho + g); r* = r^n + dt u*.
+    {
+        ScopedTimer t(timers_.forces);
+        const ParticleView<D> v = view(ps_.velocity);
+        const bool viscosity = models_.viscosity;
+        const Vec<D> g = gravity_;
+        const MpsConstants c = c_;
+        const BoxWalls<D> walls = walls_;
+        cpu::forEachParticle(n, [&](int i) {
+            if (v.kind[i] != fluidKind) { uStar_[i] = Vec<D>::zero(); return; }
+            Vec<D> a = g;
+            if (viscosity) a += viscousAcceleration(i, v, c, walls);
+            uStar_[i] = v.velocity[i] + a * dt;
+        });
+        for (int i = 0; i < n; ++i)
+            if (ps_.kind[i] == fluidKind) ps_.position[i] += uStar_[i] * dt;
+    }
+    {
+        ScopedTimer t(timers_.neighbourSearch);
+        buildGrid("after the prediction");
+    }
+
+    // PPE, Eqs. (10) and (13): number density n*, free surface, source term.
+    {
+        ScopedTimer t(timers_.ppeAssembly);
+        n_.resize(n), neighbourCount_.resize(n), surface_.assign(n, 0), inSystem_.assign(n, 0), source_.assign(n, 0.0);
+        const ParticleView<D> v = view(uStar_);
+        const MpsConstants c = c_;
+        const double gamma = s_.schemes.gamma;
+        const bool detect = models_.freeSurface;
+        const FreeSurfaceCriterion fs = surfaceCriterion_;
+        cpu::forEachParticle(n, [&](int i) {
+            n_[i] = mmps::numberDensity(i, v, c.reG, &neighbourCount_[i]);
+            if (!carriesPressure(v.kind[i])) return;
+            surface_[i] = detect && isFreeSurface(n_[i], neighbourCount_[i], c.n0G, c.neighboursG, fs);
+            if (surface_[i]) return;
+            inSystem_[i] = 1;
+            const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
+            // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
+            source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt);
+        });
+        ppe_.assemble(v, c, inSystem_, source_, nullptr);
+    }
+    {
+        ScopedTimer t(timers_.ppeSolve);
+        lastPpe_ = ppe_.solve(ps_.pressure);
+        if (!lastPpe_.converged)
+            log::warning("PPE did not converge at t = " + timeName(time_) + ": residual " +
+                         std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
+                         " iterations; raise maxIter or loosen tolerance in system/mpsSolution");
+    }
+
+    // Correction: u^{n+1} = u* - dt (1/rho) grad P (Eq. 12), collision (Eqs. 20-21), r^{n+1} = r* + dt (u^{n+1} - u*).
+    {
+        ScopedTimer t(timers_.forces);
+        {
+            const ParticleView<D> v = view(uStar_);
+            const MpsConstants c = c_;
+            const bool pst = models_.stabilisingTerm;
+            cpu::forEachParticle(n, [&](int i) {
+                uNew_[i] = v.kind[i] == fluidKind ? uStar_[i] + pressureAcceleration(i, v, c, pst) * dt : Vec<D>::zero();
+            });
+        }
+        if (models_.collision) {
+            const ParticleView<D> v = view(uNew_);
+            const CollisionParameters col = collision_;
+            cpu::forEachParticle(n, [&](int i) {
+                ps_.velocity[i] = v.kind[i] == fluidKind ? collisionVelocity(i, v, col) : Vec<D>::zero();
+            });
+        } else {
+            ps_.velocity = uNew_;
+        }
+        for (int i = 0; i < n; ++i)
+            if (ps_.kind[i] == fluidKind) ps_.position[i] += (ps_.velocity[i] - uStar_[i]) * dt;
+    }
+    time_ += dt;
+    ++steps_;
+    checkState();
+    timers_.total += seconds(t0, Clock::now());
+}
+
+template <int D>
+void SemiImplicitSolver<D>::checkState() const {
+    const int n = int(ps_.size());
+    for (int i = 0; i < n; ++i) {
+        bool finite = std::isfinite(ps_.pressure[i]);
+        for (int k = 0; k < D; ++k) finite = finite && std::isfinite(ps_.position[i][k]) && std::isfinite(ps_.velocity[i][k]);
+        if (!finite)
+            throw SolverError("NaN or Inf at t = " + timeName(time_) + " in " + particleDescription(i) +
+                              "; reduce deltaT or maxCourant in system/controlDict");
+    }
+}
+
+template <int D>
+void SemiImplicitSolver<D>::write() const {
+    ScopedTimer t(timers_.output);
+    const fs::path dir = fs::path(s_.caseDir) / timeName(time_);
+    fs::create_directories(dir);
+    std::vector<double> surface(ps_.size(), 0.0);
+    for (std::size_t i = 0; i < surface_.size() && i < ps_.size(); ++i) surface[i] = surface_[i];
+    ExtraFields extra;
+    if (n_.size() == ps_.size()) extra["numberDensity"] = &n_;
+    if (surface_.size() == ps_.size()) extra["freeSurface"] = &surface;
+    writeParticles<D>((dir / "particles.vtu").string(), ps_, time_, extra);
+    writePvd(s_.caseDir);
+}
+
+template <int D>
+void SemiImplicitSolver<D>::run() {
+    const ControlSettings& ctl = s_.control;
+    const auto wall0 = Clock::now();
+    auto lastLog = wall0;
+    long lastLogSteps = steps_;
+    const double eps = 1e-9 * ctl.writeInterval;
+    double nextWrite = (std::floor(time_ / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval;
+    double lastWritten = time_;
+    try {
+        while (time_ < ctl.endTime - eps) {
+            double dt = stableTimeStep();
+            // Land exactly on write times and endTime, without leaving a sliver step behind.
+            const double target = std::min(nextWrite, ctl.endTime);
+            const double remaining = target - time_;
+            if (remaining <= dt * (1 + 1e-9)) dt = remaining;
+            else if (remaining < 2 * dt) dt = 0.5 * remaining;
+            advance(dt);
+            if (std::abs(time_ - target) < eps) time_ = target;
+            if (std::abs(time_ - nextWrite) < eps) {
+                write();
+                lastWritten = time_;
+                nextWrite += ctl.writeInterval;
+            }
+            const auto now = Clock::now();
+            if (seconds(lastLog, now) >= ctl.logInterval) {
+                const double rate = double(steps_ - lastLogSteps) / seconds(lastLog, now);
+                const double elapsed = seconds(wall0, now);
+                const double eta = time_ > 0 ? elapsed * (ctl.endTime - time_) / std::max(1e-30, time_) : 0;
+                char buf[256];
+                std::snprintf(buf, sizeof buf, "t = %-10.5g dt = %-9.3g PPE %4d it, residual %8.2e   %6.1f steps/s   ETA %s",
+                              time_, dt, lastPpe_.iterations, lastPpe_.residual, rate, formatDuration(eta).c_str());
+                log::info(buf);
+                lastLog = now, lastLogSteps = steps_;
+            }
+        }
+        if (std::abs(time_ - lastWritten) > eps) write();
+    } catch (const SolverError& e) {
+        // Keep what was computed: the failing state goes beside the last written time.
+        const fs::path dir = fs::path(s_.caseDir) / (timeName(time_) + ".failed");
+        try {
+            fs::create_directories(dir);
+            writeParticles<D>((dir / "particles.vtu").string(), ps_, time_);
+            log::info("the failing state is in " + dir.string() + "; the last good written time is " + timeName(lastWritten));
+        } catch (...) {
+        }
+        throw;
+    }
+    timers_.total = seconds(wall0, Clock::now());
+
+    // Summary, also written to postProcessing/solverPerformance.csv.
+    const double wall = timers_.total;
+    const double rate = wall > 0 ? double(ps_.size()) * double(steps_) / wall : 0;
+    auto share = [&](double x) { return wall > 0 ? x / wall : 0.0; };
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "\nEnd: %zu particles (%zu fluid), %ld steps, wall time %.2f s, %.3g particle-steps/s\n"
+                  "  share of time: neighbour search %.1f%%, forces %.1f%%, PPE assembly %.1f%%, PPE solve %.1f%%, output %.1f%%",
+                  ps_.size(), ps_.count(fluidKind), steps_, wall, rate, 100 * share(timers_.neighbourSearch),
+                  100 * share(timers_.forces), 100 * share(timers_.ppeAssembly), 100 * share(timers_.ppeSolve),
+                  100 * share(timers_.output));
+    log::info(buf);
+    const fs::path pp = fs::path(s_.caseDir) / "postProcessing";
+    fs::create_directories(pp);
+    std::ofstream csv(pp / "solverPerformance.csv");
+    csv << "particles,fluid_particles,steps,wall_time_s,particle_steps_per_s,neighbour_search,forces,ppe_assembly,ppe_solve,output\n";
+    csv << ps_.size() << ',' << ps_.count(fluidKind) << ',' << steps_ << ',' << wall << ',' << rate << ','
+        << share(timers_.neighbourSearch) << ',' << share(timers_.forces) << ',' << share(timers_.ppeAssembly) << ','
+        << share(timers_.ppeSolve) << ',' << share(timers_.output) << '\n';
+}
+
+template class SemiImplicitSolver<2>;
+template class SemiImplicitSolver<3>;
+
+} // namespace mmps

@@ -1,0 +1,89 @@
+// The semi-implicit MPS time step (paper section 2.3) and the run loop around it.
+// The step is assembled from the models the scene needs; the log lists them.
+#pragma once
+#include "caseIO/CaseSettings.hpp"
+#include "models/Collision.hpp"
+#include "models/FreeSurface.hpp"
+#include "neighbours/CellGrid.hpp"
+#include "operators/ParticleView.hpp"
+#include "particles/ParticleSet.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
+#include "pressure/PressurePoisson.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+// Which parts of the step run for this scene.
+struct ActiveModels {
+    bool viscosity = false;     // some phase has mu > 0
+    bool gravity = false;       // |g| > 0
+    bool freeSurface = false;   // the fluid does not fill the box
+    bool stabilisingTerm = false;
+    bool collision = false;
+    std::string describe() const;
+};
+
+// Wall-clock seconds spent per part of the step.
+struct StepTimers {
+    double neighbourSearch = 0, forces = 0, ppeAssembly = 0, ppeSolve = 0, output = 0, total = 0;
+};
+
+template <int D>
+class SemiImplicitSolver {
+public:
+    SemiImplicitSolver(const CaseSettings& settings, ParticleSet<D> particles, double startTime);
+
+    // Runs to endTime, writing time directories at writeInterval; logs progress and the summary.
+    void run();
+    // One step of size dt.
+    void advance(double dt);
+    // dt from the Courant, viscous and gravity limits, capped by deltaT.
+    double stableTimeStep() const;
+
+    const ParticleSet<D>& particles() const { return ps_; }
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+    const ActiveModels& models() const { return models_; }
+    const MpsConstants& constants() const { return c_; }
+    const StepTimers& timers() const { return timers_; }
+    const PpeResult& lastPpe() const { return lastPpe_; }
+    const std::vector<double>& numberDensity() const { return n_; }
+
+private:
+    ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
+    void updateMaterial();
+    void buildGrid(const char* stage);
+    void checkState() const;
+    void write() const;
+    std::string particleDescription(int i) const;
+
+    CaseSettings s_;
+    ParticleSet<D> ps_;
+    LatticeBox box_;
+    MpsConstants c_;
+    BoxWalls<D> walls_;
+    FreeSurfaceCriterion surfaceCriterion_;
+    CollisionParameters collision_;
+    Vec<D> gravity_;
+    double maxKinematicViscosity_ = 0;
+    ActiveModels models_;
+    std::unique_ptr<CellGrid<D>> grid_;
+    PressurePoisson<D> ppe_;
+    PpeResult lastPpe_;
+    // per-particle work arrays of the step
+    std::vector<double> rho_, mu_, n_, source_;
+    std::vector<int> neighbourCount_;
+    std::vector<char> surface_, inSystem_;
+    std::vector<Vec<D>> uStar_, uNew_;
+    double time_ = 0;
+    long steps_ = 0;
+    mutable StepTimers timers_;
+};
+
+extern template class SemiImplicitSolver<2>;
+extern template class SemiImplicitSolver<3>;
+
+} // namespace mmps

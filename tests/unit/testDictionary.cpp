@@ -1,0 +1,122 @@
+// Every malformed input ends in one InputError naming the file and the key.
+#include "CaseFixture.hpp"
+#include "caseIO/CaseSettings.hpp"
+#include "core/Error.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mmps;
+using mmps::test::CaseFixture;
+
+namespace {
+// Replaces `file` of the dam-break case with `text`, reads the case, returns the error message ("" if none).
+std::string errorOf(const std::string& file, const std::string& text) {
+    auto files = mmps::test::damBreakDictionaries();
+    files[file] = text;
+    CaseFixture c(files);
+    try {
+        (void)readCase(c.dir());
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+} // namespace
+
+TEST_CASE("a valid case reads, with its defaults", "[unit][dictionary]") {
+    CaseFixture c;
+    const CaseSettings s = readCase(c.dir());
+    CHECK(s.generate.dimension == 2);
+    CHECK(s.generate.spacing == 0.02);
+    CHECK(s.physics.phases.size() == 1);
+    CHECK(s.physics.phases[0].name == "water");
+    CHECK(s.control.maxCourant == 0.2);
+    CHECK(s.schemes.reLaplacian == 3.1);
+    CHECK(s.solution.tolerance == 1e-10);
+    CHECK(s.generate.boundary[0][0] == BoundaryType::noSlip);
+}
+
+TEST_CASE("phases keep their document order", "[unit][dictionary]") {
+    const std::string props = "gravity: [0, -1]\nphases:\n  zeta: {rho: 1, mu: 0}\n  alpha: {rho: 2, mu: 0}\n  mid: {rho: 3, mu: 0}\n";
+    CaseFixture c;
+    c.write("constant/physicalProperties", props);
+    const PhysicalProperties p = readPhysicalProperties(c.dir(), 2);
+    REQUIRE(p.phases.size() == 3);
+    CHECK(p.phases[0].name == "zeta");
+    CHECK(p.phases[1].name == "alpha");
+    CHECK(p.phases[2].name == "mid");
+}
+
+TEST_CASE("dictionary errors name file, key and what was expected", "[unit][dictionary]") {
+    const std::string gen = "system/generateDict", ctl = "system/controlDict", props = "constant/physicalProperties";
+    const std::string domain = "domain:\n  min: [0, 0]\n  max: [0.4, 0.3]\n";
+    const std::string region = "regions:\n  - {type: box, min: [0, 0], max: [0.1, 0.2], phase: water}\n";
+
+    SECTION("YAML syntax error, with its line") {
+        const std::string e = errorOf(ctl, "endTime: 1\ndeltaT: [0.1\nwriteInterval: 1\n");
+        CHECK(contains(e, "system/controlDict"));
+        CHECK(contains(e, "YAML syntax error"));
+        CHECK(contains(e, "line"));
+    }
+    SECTION("unknown (misspelt) key, with a suggestion") {
+        const std::string e = errorOf(ctl, "endTime: 1\ndeltaT: 0.1\nwriteIntervall: 1\n");
+        CHECK(contains(e, "system/controlDict: key 'writeIntervall' (line 3): unknown key; did you mean 'writeInterval'?"));
+    }
+    SECTION("wrong type") {
+        const std::string e = errorOf(ctl, "endTime: soon\ndeltaT: 0.1\nwriteInterval: 1\n");
+        CHECK(contains(e, "key 'endTime' (line 1): expected a number, got 'soon'"));
+    }
+    SECTION("missing required key") {
+        const std::string e = errorOf(ctl, "endTime: 1\nwriteInterval: 1\n");
+        CHECK(contains(e, "system/controlDict: key 'deltaT'"));
+        CHECK(contains(e, "required key is missing"));
+    }
+    SECTION("spacing <= 0") {
+        CHECK(contains(errorOf(gen, "spacing: 0\n" + domain + region), "key 'spacing' (line 1): expected a number > 0"));
+        CHECK(contains(errorOf(gen, "spacing: -0.1\n" + domain + region), "key 'spacing'"));
+    }
+    SECTION("negative density or viscosity") {
+        CHECK(contains(errorOf(props, "gravity: [0, -9.81]\nphases:\n  water: {rho: -1000, mu: 1.0e-3}\n"),
+                       "key 'phases.water.rho' (line 3): expected a number > 0"));
+        CHECK(contains(errorOf(props, "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: -1}\n"),
+                       "key 'phases.water.mu' (line 3): expected a number >= 0"));
+    }
+    SECTION("endTime < 0 and writeInterval <= 0") {
+        CHECK(contains(errorOf(ctl, "endTime: -1\ndeltaT: 0.1\nwriteInterval: 1\n"), "key 'endTime' (line 1): expected a number >= 0"));
+        CHECK(contains(errorOf(ctl, "endTime: 1\ndeltaT: 0.1\nwriteInterval: 0\n"), "key 'writeInterval' (line 3): expected a number > 0"));
+    }
+    SECTION("gravity of the wrong dimension") {
+        const std::string e = errorOf(props, "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\n");
+        CHECK(contains(e, "constant/physicalProperties: key 'gravity' (line 1): expected 2 components"));
+    }
+    SECTION("region outside the domain") {
+        const std::string e = errorOf(gen, "spacing: 0.02\n" + domain +
+                                                "regions:\n  - {type: circle, centre: [0.38, 0.1], radius: 0.05, phase: water}\n");
+        CHECK(contains(e, "key 'regions[0]' (line 6): region reaches outside the domain"));
+    }
+    SECTION("unknown phase in a region") {
+        const std::string e = errorOf(gen, "spacing: 0.02\n" + domain +
+                                                "regions:\n  - {type: box, min: [0, 0], max: [0.1, 0.2], phase: oil}\n");
+        CHECK(contains(e, "key 'regions[0].phase'"));
+        CHECK(contains(e, "unknown phase 'oil'"));
+    }
+    SECTION("wrong shape for the dimension") {
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: sphere, centre: [0.1, 0.1], radius: 0.05, phase: water}\n"),
+                       "a sphere is 3D; use circle"));
+    }
+    SECTION("unknown choice") {
+        CHECK(contains(errorOf(ctl, "endTime: 1\ndeltaT: 0.1\nwriteInterval: 1\nbackend: gpu\n"),
+                       "key 'backend' (line 4): expected one of cpu, cuda, auto, got 'gpu'"));
+    }
+    SECTION("missing file") {
+        CaseFixture c;
+        c.remove("system/mpsSolution");
+        try {
+            (void)readCase(c.dir());
+            FAIL("no error");
+        } catch (const InputError& e) {
+            CHECK(contains(e.what(), "system/mpsSolution: file not found"));
+        }
+    }
+}

@@ -1,0 +1,154 @@
+// The kernel, the lattice constants and the MPS operators on analytic fields.
+#include "neighbours/CellGrid.hpp"
+#include "operators/MpsOperators.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include <catch2/catch.hpp>
+#include <random>
+
+using namespace mmps;
+
+namespace {
+// A square/cubic lattice of m^D particles of spacing l0, optionally perturbed by `jitter` l0.
+template <int D>
+struct Lattice {
+    std::vector<Vec<D>> x;
+    std::vector<int> kind, phase;
+    std::vector<double> rho, mu, p;
+    std::unique_ptr<CellGrid<D>> grid;
+    ParticleView<D> view;
+    Lattice(int m, double l0, double re, double jitter, unsigned seed = 1) {
+        std::mt19937 gen(seed);
+        std::uniform_real_distribution<double> u(-jitter * l0, jitter * l0);
+        const int mz = D == 3 ? m : 1;
+        for (int c = 0; c < mz; ++c)
+            for (int b = 0; b < m; ++b)
+                for (int a = 0; a < m; ++a) {
+                    Vec<D> p;
+                    const int idx[3] = {a, b, c};
+                    for (int k = 0; k < D; ++k) p[k] = idx[k] * l0 + u(gen);
+                    x.push_back(p);
+                }
+        const std::size_t n = x.size();
+        kind.assign(n, fluidKind), phase.assign(n, 0), rho.assign(n, 1.0), mu.assign(n, 1.0), p.assign(n, 0.0);
+        Vec<D> lo, hi;
+        for (int k = 0; k < D; ++k) lo[k] = -2 * l0, hi[k] = (m + 2) * l0;
+        grid = std::make_unique<CellGrid<D>>(lo, hi, re);
+        grid->build(x);
+        view.n = int(n), view.position = x.data(), view.pressure = p.data(), view.kind = kind.data();
+        view.phase = phase.data(), view.rho = rho.data(), view.mu = mu.data(), view.grid = grid->view();
+    }
+    int centre() const {  // the particle nearest the middle
+        int best = 0;
+        double bd = 1e300;
+        Vec<D> mid = x[0];
+        for (int k = 0; k < D; ++k) mid[k] = 0.5 * (x.front()[k] + x.back()[k]);
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (norm2(x[i] - mid) < bd) bd = norm2(x[i] - mid), best = int(i);
+        return best;
+    }
+};
+const auto all = [](int) { return true; };
+} // namespace
+
+TEST_CASE("kernel Eq. (9): finite at 0, zero from re on, decreasing", "[unit][kernel]") {
+    const double re = 2.1;
+    CHECK(kernelWeight(0.0, re) == Approx(1.0 / 0.15 - 1.0));
+    CHECK(kernelWeight(re, re) == 0.0);
+    CHECK(kernelWeight(re * 0.999999, re) == Approx(0.0).margin(1e-5));
+    CHECK(kernelWeight(3.0, re) == 0.0);
+    for (double r = 0; r < re - 0.01; r += 0.01) CHECK(kernelWeight(r + 0.01, re) < kernelWeight(r, re));
+}
+
+TEST_CASE("lattice constants n0, lambda match a direct sum over a lattice", "[unit][kernel]") {
+    for (int D : {2, 3}) {
+        const double l0 = 0.01, re = 3.1 * l0;
+        const LatticeConstants c = latticeConstants(D, l0, re);
+        // direct: neighbours of the 2D lattice within 3.1 l0 are 28 (2D) sites
+        if (D == 2) CHECK(c.neighbours == 28);
+        CHECK(c.n0 > 0);
+        CHECK(c.lambda > l0 * l0);
+        CHECK(c.lambda < re * re);
+    }
+    // 2D, re = 2.1 l0: 4 sites at l0, 4 at sqrt2 l0, 4 at 2 l0
+    const LatticeConstants c = latticeConstants(2, 1.0, 2.1);
+    const double expected = 4 * kernelWeight(1, 2.1) + 4 * kernelWeight(std::sqrt(2.0), 2.1) + 4 * kernelWeight(2, 2.1);
+    CHECK(c.neighbours == 12);
+    CHECK(c.n0 == Approx(expected));
+}
+
+TEMPLATE_TEST_CASE_SIG("gradient Eq. (5) of a linear field and Laplacian Eq. (7) of a quadratic", "[unit][operators]",
+                       ((int D), D), 2, 3) {
+    const double l0 = 0.1;
+    const int m = D == 2 ? 21 : 13;
+    const double reG = 2.1 * l0, reL = 3.1 * l0;
+    const LatticeConstants kg = latticeConstants(D, l0, reG), kl = latticeConstants(D, l0, reL);
+    const double grad[3] = {1.5, -0.7, 0.3};
+
+    SECTION("regular lattice: exact to rounding") {
+        Lattice<D> lat(m, l0, reL, 0.0);
+        const int i = lat.centre();
+        std::vector<double> lin(lat.x.size()), quad(lat.x.size());
+        for (std::size_t j = 0; j < lat.x.size(); ++j) {
+            lin[j] = 0, quad[j] = 0;
+            for (int k = 0; k < D; ++k) lin[j] += grad[k] * lat.x[j][k], quad[j] += lat.x[j][k] * lat.x[j][k];
+        }
+        const Vec<D> g = gradient(i, lat.view, lin.data(), reG, kg.n0, all);
+        for (int k = 0; k < D; ++k) CHECK(g[k] == Approx(grad[k]).epsilon(1e-10));
+        // lap(|x|^2) = 2 D
+        CHECK(laplacian(i, lat.view, quad.data(), reL, kl.n0, kl.lambda, all) == Approx(2.0 * D).epsilon(1e-10));
+        // number density of an interior particle is n0
+        CHECK(numberDensity(i, lat.view, reG) == Approx(kg.n0).epsilon(1e-12));
+    }
+    SECTION("lattice perturbed by 5 % of l0") {
+        // Eqs. (5) and (7) keep n0 and lambda of the regular lattice, so on a disordered lattice they are
+        // not exact: the gradient stays within 10 % per particle; the Laplacian of Eq. (7) is known to be
+        // inconsistent on disorder (about 12 % at a single particle here), but unbiased on average.
+        Lattice<D> lat(m, l0, reL, 0.05, 7);
+        std::vector<double> lin(lat.x.size()), quad(lat.x.size());
+        for (std::size_t j = 0; j < lat.x.size(); ++j) {
+            lin[j] = 0, quad[j] = 0;
+            for (int k = 0; k < D; ++k) lin[j] += grad[k] * lat.x[j][k], quad[j] += lat.x[j][k] * lat.x[j][k];
+        }
+        double gnorm = 0;
+        for (int k = 0; k < D; ++k) gnorm += grad[k] * grad[k];
+        double lapSum = 0, lapSq = 0, gradWorst = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < lat.x.size(); ++i) {
+            bool interior = true;  // full support of reL
+            for (int k = 0; k < D; ++k) interior = interior && lat.x[i][k] > 4 * l0 && lat.x[i][k] < (m - 5) * l0;
+            if (!interior) continue;
+            Vec<D> e = gradient(int(i), lat.view, lin.data(), reG, kg.n0, all);
+            for (int k = 0; k < D; ++k) e[k] -= grad[k];
+            gradWorst = std::max(gradWorst, norm(e) / std::sqrt(gnorm));
+            const double lap = laplacian(int(i), lat.view, quad.data(), reL, kl.n0, kl.lambda, all) / (2.0 * D) - 1;
+            lapSum += lap, lapSq += lap * lap, ++count;
+        }
+        REQUIRE(count > 20);
+        CHECK(gradWorst < 0.10);
+        CHECK(std::abs(lapSum / count) < 0.03);          // mean relative error of the Laplacian
+        CHECK(std::sqrt(lapSq / count) < 0.15);          // its rms over the particles
+    }
+}
+
+TEMPLATE_TEST_CASE_SIG("cell-grid neighbour search equals brute force", "[unit][neighbours]", ((int D), D), 2, 3) {
+    const double l0 = 0.1, re = 3.1 * l0;
+    Lattice<D> lat(D == 2 ? 30 : 12, l0, re, 0.4, 3);
+    std::size_t pairsGrid = 0, pairsBrute = 0, mismatches = 0;
+    for (std::size_t i = 0; i < lat.x.size(); i += 7) {
+        std::vector<int> found;
+        lat.view.grid.forEachNear(lat.x.data(), lat.x[i], re, [&](int j, const Vec<D>&, double) { found.push_back(j); });
+        std::sort(found.begin(), found.end());
+        std::vector<int> brute;
+        for (std::size_t j = 0; j < lat.x.size(); ++j)
+            if (norm(lat.x[j] - lat.x[i]) < re) brute.push_back(int(j));
+        pairsGrid += found.size(), pairsBrute += brute.size();
+        mismatches += found != brute;
+    }
+    CHECK(pairsBrute > 0);
+    CHECK(pairsGrid == pairsBrute);
+    CHECK(mismatches == 0);
+}

@@ -1,0 +1,168 @@
+// Particle generation, the VTU round trip and the PPE matrix.
+#include "CaseFixture.hpp"
+#include "caseIO/CaseSettings.hpp"
+#include "core/Error.hpp"
+#include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
+#include "timeStepping/SemiImplicitSolver.hpp"
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+using namespace mmps;
+using mmps::test::CaseFixture;
+
+TEST_CASE("generator: lattice, walls and regions in 2D", "[unit][generate]") {
+    CaseFixture c;
+    const CaseSettings s = readCase(c.dir());
+    const LatticeBox box = latticeBox(s.generate, s.schemes);
+    CHECK(box.cells[0] == 20);
+    CHECK(box.cells[1] == 15);
+    CHECK(box.wallLayers == 3);  // re = 2.1 l0: wall + 2 dummy layers
+    const ParticleSet<2> ps = generateParticles<2>(s.generate, box);
+    CHECK(ps.count(fluidKind) == 5 * 10);
+    const std::size_t all = std::size_t((20 + 6) * (15 + 6));
+    CHECK(ps.count(wallKind) + ps.count(dummyKind) == all - 20 * 15);
+    CHECK(ps.count(wallKind) == std::size_t(22 * 17 - 20 * 15));
+}
+
+TEST_CASE("generator: later regions override earlier ones, empty regions remove particles (3D)", "[unit][generate]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] =
+        "spacing: 0.1\ndomain: {min: [0, 0, 0], max: [1, 1, 1]}\nregions:\n"
+        "  - {type: box, min: [0, 0, 0], max: [1, 1, 1], phase: water}\n"
+        "  - {type: sphere, centre: [0.5, 0.5, 0.5], radius: 0.3, phase: air, velocity: [0, 1, 0]}\n"
+        "  - {type: cylinder, base: [0.5, 0.8, 0.5], axis: [0, 0.2, 0], radius: 0.15, empty: true}\n";
+    files["constant/physicalProperties"] = "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
+    CaseFixture c(files);
+    const CaseSettings s = readCase(c.dir());
+    const ParticleSet<3> ps = generateParticles<3>(s.generate, latticeBox(s.generate, s.schemes));
+    std::size_t air = 0, water = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluidKind) continue;
+        if (ps.phase[i] == 1) {
+            ++air;
+            CHECK(ps.velocity[i][1] == 1.0);
+            CHECK(norm(ps.position[i] - Vec<3>{{0.5, 0.5, 0.5}}) <= 0.3);
+        } else {
+            ++water;
+        }
+    }
+    CHECK(air > 0);
+    // exactly the lattice sites (0.05 + 0.1 k) inside the sphere
+    std::size_t sites = 0;
+    for (int a = 0; a < 10; ++a)
+        for (int b = 0; b < 10; ++b)
+            for (int k = 0; k < 10; ++k)
+                sites += norm(Vec<3>{{0.05 + 0.1 * a - 0.5, 0.05 + 0.1 * b - 0.5, 0.05 + 0.1 * k - 0.5}}) <= 0.3;
+    CHECK(air == sites);
+    CHECK(air + water < 1000);  // the cylinder emptied some sites
+}
+
+TEMPLATE_TEST_CASE_SIG("VTU write/read round trip keeps every field bit for bit", "[unit][io]", ((int D), D), 2, 3) {
+    ParticleSet<D> ps;
+    for (int i = 0; i < 50; ++i) {
+        Vec<D> x, u;
+        for (int k = 0; k < D; ++k) x[k] = 0.1 * i + 1e-13 * k, u[k] = std::sin(i + k);
+        ps.add(x, u, i % 3 - 1, i % 3);
+        ps.pressure.back() = 1000.0 / (i + 1);
+    }
+    ps.id[7] = 123456789012LL;
+    CaseFixture c(std::map<std::string, std::string>{});
+    std::filesystem::create_directories(c.dir() + "/0.5");
+    const std::string file = c.dir() + "/0.5/particles.vtu";
+    writeParticles<D>(file, ps, 0.5);
+    writePvd(c.dir());
+    double t = -1;
+    const ParticleSet<D> back = readParticles<D>(file, &t);
+    CHECK(t == 0.5);
+    REQUIRE(back.size() == ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        for (int k = 0; k < D; ++k) {
+            CHECK(back.position[i][k] == ps.position[i][k]);
+            CHECK(back.velocity[i][k] == ps.velocity[i][k]);
+        }
+        CHECK(back.pressure[i] == ps.pressure[i]);
+        CHECK(back.id[i] == ps.id[i]);
+        CHECK(back.phase[i] == ps.phase[i]);
+        CHECK(back.kind[i] == ps.kind[i]);
+    }
+    const auto times = listTimes(c.dir());
+    REQUIRE(times.size() == 1);
+    CHECK(times[0].first == "0.5");
+    std::ifstream pvd(c.dir() + "/particles.pvd");
+    std::string text((std::istreambuf_iterator<char>(pvd)), {});
+    CHECK(text.find("file=\"0.5/particles.vtu\"") != std::string::npos);
+}
+
+TEST_CASE("a truncated VTU file is an input error, not a crash", "[unit][io]") {
+    ParticleSet<2> ps;
+    for (int i = 0; i < 100; ++i) ps.add(Vec<2>{{0.01 * i, 0}}, Vec<2>::zero(), 0, 0);
+    CaseFixture c(std::map<std::string, std::string>{});
+    std::filesystem::create_directories(c.dir());
+    const std::string file = c.dir() + "/particles.vtu";
+    writeParticles<2>(file, ps, 0);
+    std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
+    CHECK_THROWS_AS(readParticles<2>(file), InputError);
+    CHECK_THROWS_AS(readParticles<2>(c.dir() + "/missing.vtu"), InputError);
+}
+
+TEST_CASE("timeName gives OpenFOAM-like directory names", "[unit][io]") {
+    CHECK(timeName(0) == "0");
+    CHECK(timeName(0.05) == "0.05");
+    CHECK(timeName(0.1 + 0.2) == "0.3");
+    CHECK(timeName(1.25) == "1.25");
+}
+
+TEST_CASE("PPE matrix Eqs. (10)/(13) is symmetric and positive definite", "[unit][pressure]") {
+    CaseFixture c;
+    const CaseSettings s = readCase(c.dir());
+    ParticleSet<2> ps = generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
+    SemiImplicitSolver<2> solver(s, ps, 0.0);
+    solver.advance(1e-3);
+    // re-assemble on the solver's final state through a second step and inspect the matrix
+    PressurePoisson<2> ppe(s.solution);
+    // Build a small system by hand from the solver's particles.
+    const ParticleSet<2>& p = solver.particles();
+    CellGrid<2> grid(Vec<2>{{-0.1, -0.1}}, Vec<2>{{0.5, 0.4}}, solver.constants().reL);
+    grid.build(p.position);
+    std::vector<double> rho(p.size(), 1000.0), mu(p.size(), 1e-3);
+    ParticleView<2> v;
+    v.n = int(p.size()), v.position = p.position.data(), v.velocity = p.velocity.data(), v.pressure = p.pressure.data();
+    v.kind = p.kind.data(), v.phase = p.phase.data(), v.rho = rho.data(), v.mu = mu.data(), v.grid = grid.view();
+    std::vector<char> in(p.size(), 0);
+    std::vector<double> b(p.size(), 1.0);
+    for (std::size_t i = 0; i < p.size(); ++i) in[i] = p.kind[i] != dummyKind && p.position[i][1] < 0.15;
+    ppe.assemble(v, solver.constants(), in, b, nullptr);
+    const Eigen::MatrixXd A = Eigen::MatrixXd(ppe.matrix());
+    REQUIRE(A.rows() > 10);
+    CHECK((A - A.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
+    CHECK(eig.eigenvalues().minCoeff() > 0);
+}
+
+TEST_CASE("hydrostatic start: one step keeps particles still and pressure positive", "[unit][solver]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] = "spacing: 0.02\ndomain: {min: [0, 0], max: [0.4, 0.5]}\nregions:\n"
+                                   "  - {type: box, min: [0, 0], max: [0.4, 0.4], phase: water}\n";
+    CaseFixture c(files);
+    const CaseSettings s = readCase(c.dir());
+    SemiImplicitSolver<2> solver(s, generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes)), 0.0);
+    CHECK(solver.models().freeSurface);
+    CHECK(solver.models().viscosity);
+    for (int k = 0; k < 5; ++k) solver.advance(1e-3);
+    const ParticleSet<2>& p = solver.particles();
+    double umax = 0, pBottom = 0;
+    int nBottom = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] == fluidKind) umax = std::max(umax, norm(p.velocity[i]));
+        if (p.kind[i] == wallKind && p.position[i][1] < 0 && std::abs(p.position[i][0] - 0.2) < 0.1)
+            pBottom += p.pressure[i], ++nBottom;
+    }
+    REQUIRE(nBottom > 0);
+    CHECK(umax < 0.01 * std::sqrt(9.81 * 0.4));
+    // wall pressure one spacing below the lowest fluid row: rho g H, H = 0.4; within 5 % after 5 steps
+    CHECK(pBottom / nBottom == Approx(1000 * 9.81 * 0.4).epsilon(0.05));
+}

@@ -1,0 +1,66 @@
+// mmpsGenerate: fills a case with particles from system/generateDict and writes 0/particles.vtu.
+#include "caseIO/CaseSettings.hpp"
+#include "core/Application.hpp"
+#include "core/Error.hpp"
+#include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+using namespace mmps;
+namespace fs = std::filesystem;
+
+template <int D>
+int generate(const std::string& caseDir, const GenerateSettings& g, const SchemeSettings& sch, const PhysicalProperties& phys) {
+    const LatticeBox box = latticeBox(g, sch);
+    for (int k = 0; k < D; ++k) {
+        const double asked = g.domainMax[k] - g.domainMin[k];
+        const double used = box.upper[k] - box.lower[k];
+        if (std::abs(asked - used) > 1e-9 * asked)
+            std::printf("--> warning: domain extent along %c is %.6g, not a whole number of spacings; using %.6g (%d particles)\n",
+                        "xyz"[k], asked, used, box.cells[k]);
+    }
+    const ParticleSet<D> ps = generateParticles<D>(g, box);
+    std::vector<std::size_t> perPhase(phys.phases.size(), 0);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluidKind) ++perPhase[ps.phase[i]];
+    if (ps.count(fluidKind) == 0)
+        throw InputError("system/generateDict", "regions", 0, "no fluid particles: the regions hold no lattice site (spacing too coarse, or all regions empty)");
+    // A region that is not empty but holds no particle was not resolved by the spacing.
+    for (const Region& r : g.regions) {
+        if (r.empty) continue;
+        GenerateSettings single = g;
+        single.regions = {r};
+        const ParticleSet<D> only = generateParticles<D>(single, box);
+        if (only.count(fluidKind) == 0)
+            throw InputError("system/generateDict", r.where, r.line, "the region holds no lattice site: spacing " +
+                                 std::to_string(g.spacing) + " is too coarse to resolve it");
+    }
+    std::printf("  dimension %dD, spacing %g, %d wall layers (1 wall + %d dummy)\n", D, g.spacing, box.wallLayers,
+                box.wallLayers - 1);
+    std::printf("  particles %zu: fluid %zu, wall %zu, dummy %zu\n", ps.size(), ps.count(fluidKind), ps.count(wallKind),
+                ps.count(dummyKind));
+    for (std::size_t k = 0; k < perPhase.size(); ++k)
+        std::printf("  phase %zu %-12s %zu particles\n", k, phys.phases[k].name.c_str(), perPhase[k]);
+    const fs::path dir = fs::path(caseDir) / "0";
+    fs::create_directories(dir);
+    writeParticles<D>((dir / "particles.vtu").string(), ps, 0.0);
+    writePvd(caseDir);
+    std::printf("  wrote %s\n", (dir / "particles.vtu").string().c_str());
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return runApplication("mmpsGenerate", [&] {
+        Arguments args(argc, argv, {"-case"}, {}, "[-case DIR]");
+        const std::string caseDir = args.caseDir();
+        const int dim = readDimension(caseDir);
+        const PhysicalProperties phys = readPhysicalProperties(caseDir, dim);
+        const GenerateSettings g = readGenerateDict(caseDir, &phys);
+        const SchemeSettings sch = readSchemes(caseDir);
+        printHeader("mmpsGenerate", caseDir);
+        return dim == 2 ? generate<2>(caseDir, g, sch, phys) : generate<3>(caseDir, g, sch, phys);
+    });
+}

@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""Surge front of a 2D dam break, compared with Martin & Moyce (1952).
+
+For every written time the surge front z is the largest x of the fluid particles (kind 0), measured from the back
+wall at x = 0. Isolated splash particles are ignored: a particle thrown ahead of the front is not the front, and a
+single one would make z jump with the fate of one particle; so a fluid particle counts only when at least 3 other
+fluid particles lie within 2.1 l0, l0 being the t = 0 lattice's nearest-neighbour spacing.
+
+Writes postProcessing/surgeFront.csv (time,T,z,Z) with T = t sqrt(2g/a), Z = z/a, and compares with the
+experiment (columns T Z): each measured point before the front reaches the far wall (Z < X_far/a - 0.05) and inside
+the simulated T range is matched by the simulated Z interpolated linearly at that T. The rows Z_at_T=<T> and
+max_abs_rel_error go to postProcessing/validation.csv with the solver's wall time; judging them is the ctest
+script's task (checkValidation.py), so this exits 0 whenever the data could be read.
+
+Usage: damBreakSurge.py -case DIR -a 0.146 -reference FILE [-plot out.png] [-wall X_far] [-g 9.81]
+"""
+import argparse
+import math
+import os
+
+import numpy as np
+
+import mmpsPost as mp
+
+
+def surge_front(points, spacing, min_neighbours=3, radius=2.1):
+    """Largest x of the particles in points that have at least min_neighbours others within radius*spacing."""
+    if not np.isfinite(points).all():
+        return float("nan")  # a broken run must not pass on its remaining particles
+    r2 = (radius * spacing) ** 2
+    for i in np.argsort(points[:, 0])[::-1]:  # candidates from the front backwards; usually the first one counts
+        if np.count_nonzero(np.sum((points - points[i]) ** 2, axis=1) <= r2) - 1 >= min_neighbours:
+            return float(points[i, 0])
+    return float("nan")
+
+
+def far_wall(data):
+    """x of the far wall's inner wall-particle layer: the smallest x of wall particles right of the fluid and at
+    the fluid's height at t = 0 (inf when there is none)."""
+    fluid = data["points"][data["kind"] == mp.KIND_FLUID]
+    wall = data["points"][data["kind"] == mp.KIND_WALL]
+    right = wall[(wall[:, 0] > fluid[:, 0].max()) & (wall[:, 1] >= fluid[:, 1].min())]
+    return float(right[:, 0].min()) if len(right) else math.inf
+
+
+def read_reference(path):
+    """(T, Z) columns of an experiment file."""
+    if not os.path.isfile(path):
+        raise mp.PostError(f"{path}: reference file not found")
+    try:
+        ref = np.loadtxt(path, comments="#", ndmin=2)
+    except ValueError as e:
+        raise mp.PostError(f"{path}: two numeric columns 'T Z' expected ({e})")
+    if len(ref) == 0 or ref.shape[1] < 2:
+        raise mp.PostError(f"{path}: two columns 'T Z' expected")
+    return ref[:, 0], ref[:, 1]
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("-case", default=".", help="case directory (default: .)")
+    p.add_argument("-a", type=float, required=True, help="initial column width a [m]")
+    p.add_argument("-reference", required=True, help="experiment file, columns T Z, '#' comments")
+    p.add_argument("-referenceLabel", default="Martin & Moyce (1952), a = 2.25 in", help="legend entry")
+    p.add_argument("-plot", help="write a Z(T) plot to this PNG")
+    p.add_argument("-wall", type=float, help="x of the far wall (default: inner far-wall particle layer)")
+    p.add_argument("-g", type=float, default=9.81, help="gravity magnitude (default 9.81)")
+    a = p.parse_args()
+
+    T_ref, Z_ref = read_reference(a.reference)
+    times = mp.list_times(a.case)
+    spacing, x_far, rows = None, a.wall, []
+    for t, name in times:
+        d, src = mp.read_time(a.case, name), os.path.join(a.case, name, "particles.vtu")
+        mp.require(d, "kind", where=f"{src}: ")
+        fluid = d["points"][d["kind"] == mp.KIND_FLUID]
+        if len(fluid) == 0:
+            raise mp.PostError(f"{src}: no fluid particles")
+        if spacing is None:
+            spacing = mp.estimate_spacing(fluid)
+            x_far = far_wall(d) if x_far is None else x_far
+            print(f"spacing l0 = {spacing:.6g} (from time {name}), far wall x = {x_far:.6g}")
+        z = surge_front(fluid, spacing)
+        rows.append((t, t * math.sqrt(2 * a.g / a.a), z, z / a.a))
+    mp.write_csv(os.path.join(a.case, "postProcessing", "surgeFront.csv"), ("time", "T", "z", "Z"), rows)
+
+    T_sim, Z_sim = np.array([r[1] for r in rows]), np.array([r[3] for r in rows])
+    use = (Z_ref < x_far / a.a - 0.05) & (T_ref >= T_sim[0]) & (T_ref <= T_sim[-1])
+    val, errors = [], []
+    for T, Z in zip(T_ref[use], Z_ref[use]):
+        Zs = float(np.interp(T, T_sim, Z_sim))
+        errors.append(mp.rel_error(Zs, Z))
+        val.append((f"Z_at_T={T:g}", Zs, Z, errors[-1]))
+    if not val:
+        print("warning: no reference point lies in the simulated T range before the far wall")
+    val.append(("max_abs_rel_error", float(np.max(np.abs(errors))) if errors else float("nan"), None, None))
+    mp.write_validation(a.case, val, mp.read_solver_wall_time(a.case))
+
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        ax.plot(T_sim, Z_sim, "-", label=f"mmps, l0 = {spacing:.3g} m")
+        ax.plot(T_ref, Z_ref, "o", mfc="none", label=a.referenceLabel)
+        if math.isfinite(x_far):
+            ax.axhline(x_far / a.a, color="gray", ls=":", label="far wall")
+        z_top = max(np.nanmax(Z_sim), min(x_far / a.a, Z_ref.max()))
+        ax.set_xlim(0, 1.05 * T_sim[-1])  # the simulated range; later experiment points lie beyond the far wall
+        ax.set_ylim(0, 1.1 * z_top)
+        ax.set_xlabel(r"$T = t\,\sqrt{2g/a}$")
+        ax.set_ylabel(r"$Z = z/a$")
+        ax.set_title(f"Dam break surge front, a = {a.a:g} m")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=120)
+        print(f"written {a.plot}")
+
+
+if __name__ == "__main__":
+    mp.run_cli(main)

@@ -1,0 +1,122 @@
+#!/usr/bin/env python3
+"""Hydrostatic tank check: a fluid at rest must stay at rest with p = rho g (depth).
+
+MPS pressure is noisy and a still tank is where that noise, spurious currents and particle leakage show plainly:
+ - bottom_pressure: mean pressure of the bottom wall layer (wall particles, kind 1, at the lowest wall y, within
+   1e-6) under the middle half of the fluid's horizontal extent (away from the corners), averaged over the times
+   t >= t0 + (1 - window)(t_end - t0), i.e. once the start-up transient has decayed; reference rho g H;
+ - max_speed_over_sqrt_gH: the largest fluid speed over all times over sqrt(gH) (the bound 0.01 as reference);
+ - max_displacement_over_l0: the largest distance of a fluid particle (matched by id) from its t0 position, over l0;
+ - particles_left_tank: 1 if a fluid particle ever left the bounding box of the wall and dummy particles;
+ - pressure_profile_rms_rel: rms(p - rho g (y_top - y)) / (rho g H) over the fluid at the last time, y_top being
+   the highest fluid y at t0.
+Rows go to postProcessing/validation.csv with the solver's wall time; the last profile to
+postProcessing/pressureProfile.csv (y,p,p_theory).
+
+Usage: hydrostaticCheck.py -case DIR -rho 1000 -g 9.81 -H 0.5 [-plot out.png] [-window 0.2]
+"""
+import argparse
+import math
+import os
+
+import numpy as np
+
+import mmpsPost as mp
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("-case", default=".", help="case directory (default: .)")
+    p.add_argument("-rho", type=float, required=True, help="fluid density")
+    p.add_argument("-g", type=float, default=9.81, help="gravity magnitude (default 9.81)")
+    p.add_argument("-H", type=float, required=True, help="fluid depth")
+    p.add_argument("-window", type=float, default=0.2, help="last fraction of the run averaged (default 0.2)")
+    p.add_argument("-plot", help="write the last pressure profile to this PNG")
+    a = p.parse_args()
+    if not 0 < a.window <= 1:
+        raise mp.PostError(f"-window {a.window}: a fraction in (0, 1] expected")
+
+    times = mp.list_times(a.case)
+    t0, t_end = times[0][0], times[-1][0]
+    t_window = t0 + (1 - a.window) * (t_end - t0)
+    rho_g_H = a.rho * a.g * a.H
+
+    last = None
+    p_bottom, max_speed, max_disp, left = [], 0.0, 0.0, False
+    for t, name in times:
+        d, src = mp.read_time(a.case, name), os.path.join(a.case, name, "particles.vtu")
+        mp.require(d, "id", "kind", "velocity", "pressure", where=f"{src}: ")
+        fl = d["kind"] == mp.KIND_FLUID
+        x, ids = d["points"], d["id"]
+        if last is None:  # geometry from the first time
+            dim = mp.dimension(x)
+            l0 = mp.estimate_spacing(x[fl])
+            horiz = [0] if dim == 2 else [0, 2]
+            lo, hi = x[fl].min(axis=0), x[fl].max(axis=0)
+            y_top = hi[1]
+            solid = x[d["kind"] != mp.KIND_FLUID]
+            box_lo, box_hi = solid.min(axis=0), solid.max(axis=0)
+            tol = 1e-9 * max(1.0, float(np.abs(solid).max()))
+            order0 = np.argsort(ids[fl])
+            ids0, pos0 = ids[fl][order0], x[fl][order0]
+            print(f"{dim}D, l0 = {l0:.6g}, fluid top y = {y_top:.6g}, averaging t >= {t_window:.6g}")
+        # bottom wall layer under the middle half of the fluid
+        wall = d["kind"] == mp.KIND_WALL
+        if not wall.any():
+            raise mp.PostError(f"{src}: no wall particles (kind 1)")
+        sel = wall & (x[:, 1] <= x[wall, 1].min() + 1e-6)
+        for k in horiz:
+            q = (hi[k] - lo[k]) / 4
+            sel &= (x[:, k] >= lo[k] + q) & (x[:, k] <= hi[k] - q)
+        if t >= t_window - 1e-12 * max(1.0, abs(t_end)):
+            if not sel.any():
+                raise mp.PostError(f"{src}: no bottom wall particles under the fluid's middle half")
+            p_bottom.append(d["pressure"][sel].mean())
+        # motion of the fluid
+        xf, idf = x[fl], ids[fl]
+        if len(xf):
+            # np.max, not max(): a NaN from a broken run must propagate into the result and fail its check
+            max_speed = float(np.max([max_speed, np.linalg.norm(d["velocity"][fl], axis=1).max()]))
+            k = np.minimum(np.searchsorted(ids0, idf), len(ids0) - 1)
+            if np.any(ids0[k] != idf):
+                raise mp.PostError(f"{src}: fluid particle ids not present at the first time")
+            max_disp = float(np.max([max_disp, np.linalg.norm(xf - pos0[k], axis=1).max()]))
+            left |= not bool(np.all((xf >= box_lo - tol) & (xf <= box_hi + tol)))  # NaN counts as left
+        last = d
+
+    fl = last["kind"] == mp.KIND_FLUID
+    y, pr = last["points"][fl, 1], last["pressure"][fl]
+    p_theory = a.rho * a.g * (y_top - y)
+    order = np.argsort(y)
+    mp.write_csv(os.path.join(a.case, "postProcessing", "pressureProfile.csv"), ("y", "p", "p_theory"),
+                 zip(y[order], pr[order], p_theory[order]))
+    rms = float(np.sqrt(np.mean((pr - p_theory) ** 2)) / rho_g_H)
+
+    pb = float(np.mean(p_bottom))
+    rows = [("bottom_pressure", pb, rho_g_H, mp.rel_error(pb, rho_g_H)),
+            ("max_speed_over_sqrt_gH", max_speed / math.sqrt(a.g * a.H), 0.01, None),
+            ("max_displacement_over_l0", max_disp / l0, None, None),
+            ("particles_left_tank", int(left), 0, None),
+            ("pressure_profile_rms_rel", rms, None, None)]
+    mp.write_validation(a.case, rows, mp.read_solver_wall_time(a.case))
+
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        ax.plot(y, pr, ".", ms=3, alpha=0.6, label="mmps fluid particles")
+        yl = np.array([y.min(), y_top])
+        ax.plot(yl, a.rho * a.g * (y_top - yl), "k-", label=r"$\rho g (y_{top} - y)$")
+        ax.set_xlabel("y [m]")
+        ax.set_ylabel("p [Pa]")
+        ax.set_title(f"Hydrostatic pressure, t = {t_end:g} s")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(a.plot, dpi=120)
+        print(f"written {a.plot}")
+
+
+if __name__ == "__main__":
+    mp.run_cli(main)

@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""Shared post-processing helpers for mmps cases (imported by the templates' Allrun scripts).
+
+Reads the solver's output contract -- particles.pvd listing T/particles.vtu (VTK XML UnstructuredGrid, any of
+meshio's encodings: ascii, inline base64, appended base64 or raw, zlib/lzma compressed) -- into numpy arrays,
+and writes postProcessing/validation.csv, the file in which every validated result reports its error next to the
+wall time it cost.
+
+CLI:  mmpsPost.py times    [-case DIR]                list the written times
+      mmpsPost.py show     [-case DIR] [-time NAME]   array shapes and ranges at one time (default: latest)
+      mmpsPost.py walltime [-case DIR]                wall time from postProcessing/solverPerformance.csv
+"""
+import argparse
+import csv
+import os
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+KIND_FLUID, KIND_WALL, KIND_DUMMY = 0, 1, 2
+
+
+class PostError(Exception):
+    """An input the post-processing cannot use (missing file, array or value); reported as one line."""
+
+
+def run_cli(main):
+    """Run main(), turning PostError/OSError into a one-line message on stderr and exit code 1."""
+    try:
+        sys.exit(main() or 0)
+    except (PostError, OSError) as e:
+        prog = os.path.basename(sys.argv[0])
+        sys.exit(f"{prog}: error: {e}")
+
+
+def _fmt(x):
+    """A number as CSV text ('' for None), with enough digits to round-trip what matters."""
+    if x is None:
+        return ""
+    if isinstance(x, (bool, np.bool_)):
+        return str(int(x))
+    if isinstance(x, (int, np.integer)):
+        return str(int(x))
+    return f"{float(x):.10g}"
+
+
+# ---------------------------------------------------------------------------------------------------------- reading
+def list_times(case_dir):
+    """[(time, time_name)] from case_dir/particles.pvd, sorted by time; a time listed twice keeps its last entry."""
+    pvd = os.path.join(case_dir, "particles.pvd")
+    if not os.path.isfile(pvd):
+        raise PostError(f"{pvd}: file not found (run the solver first)")
+    try:
+        root = ET.parse(pvd).getroot()
+    except ET.ParseError as e:
+        raise PostError(f"{pvd}: not valid XML ({e})")
+    entries = {}
+    for ds in root.iter("DataSet"):
+        if ds.get("timestep") is None or ds.get("file") is None:
+            raise PostError(f"{pvd}: DataSet entry without 'timestep' or 'file' attribute")
+        entries[float(ds.get("timestep"))] = os.path.dirname(ds.get("file")) or "."
+    if not entries:
+        raise PostError(f"{pvd}: no DataSet entries")
+    return sorted(entries.items())
+
+
+def read_time(case_dir, time_name):
+    """Arrays of case_dir/<time_name>/particles.vtu: 'points' (N,3) plus every point-data array by name
+    (single-component arrays as shape (N,), vectors as (N,k))."""
+    from meshio import vtu  # here, so that the CSV helpers work without meshio
+
+    path = os.path.join(case_dir, str(time_name), "particles.vtu")
+    if not os.path.isfile(path):
+        raise PostError(f"{path}: file not found (listed in particles.pvd)")
+    with open(path, "rb") as f:
+        m = re.search(rb'compressor="(\w+)"', f.read(4096))
+    if m and m.group(1) not in (b"vtkZLibDataCompressor", b"vtkLZMADataCompressor"):
+        raise PostError(f"{path}: compressor {m.group(1).decode()} unsupported (zlib, lzma or none expected)")
+    try:
+        mesh = vtu.read(path)  # not meshio.read, which calls sys.exit on a bad file
+    except Exception as e:  # meshio raises assorted types for bad files
+        raise PostError(f"{path}: cannot read VTU ({type(e).__name__}: {str(e) or 'not a valid VTU file'})")
+    data = {"points": np.asarray(mesh.points, dtype=float)}
+    for name, arr in mesh.point_data.items():
+        arr = np.asarray(arr)
+        data[name] = arr.reshape(len(arr)) if arr.ndim == 2 and arr.shape[1] == 1 else arr
+    return data
+
+
+def iter_series(case_dir):
+    """Yield (time, arrays) for every time in particles.pvd, in time order, reading one file at a time."""
+    for t, name in list_times(case_dir):
+        yield t, read_time(case_dir, name)
+
+
+def read_series(case_dir):
+    """[(time, arrays)] for every time in particles.pvd, sorted by time (see read_time for the arrays)."""
+    return list(iter_series(case_dir))
+
+
+def require(data, *names, where=""):
+    """Raise PostError naming the first of names missing from a read_time() dict."""
+    for n in names:
+        if n not in data:
+            raise PostError(f"{where}point data array '{n}' missing (have: {', '.join(sorted(data))})")
+
+
+def dimension(points):
+    """2 when every z is 0 (the contract's 2D convention), else 3."""
+    return 2 if np.all(points[:, 2] == 0.0) else 3
+
+
+def estimate_spacing(points, sample=256):
+    """Particle spacing l0 of a lattice: median nearest-neighbour distance of up to `sample` particles."""
+    n = len(points)
+    if n < 2:
+        raise PostError("cannot estimate the particle spacing from fewer than 2 particles")
+    idx = np.linspace(0, n - 1, min(n, sample)).astype(int)
+    nearest = []
+    for i in idx:
+        d2 = np.sum((points - points[i]) ** 2, axis=1)
+        d2[i] = np.inf
+        nearest.append(d2.min())
+    return float(np.sqrt(np.median(nearest)))
+
+
+def read_solver_wall_time(case_dir):
+    """Column wall_time_s of postProcessing/solverPerformance.csv (last data row), or None if absent."""
+    path = os.path.join(case_dir, "postProcessing", "solverPerformance.csv")
+    if not os.path.isfile(path):
+        return None
+    with open(path, newline="") as f:
+        rows = [r for r in csv.DictReader(f, skipinitialspace=True) if r]
+    try:
+        return float(rows[-1]["wall_time_s"])
+    except (IndexError, KeyError, TypeError, ValueError):
+        return None
+
+
+# ---------------------------------------------------------------------------------------------------------- writing
+def write_csv(path, header, rows):
+    """Write rows under a header row, creating the folder."""
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(header)
+        for r in rows:
+            w.writerow([_fmt(x) if not isinstance(x, str) else x for x in r])
+
+
+def write_validation(case_dir, rows, wall_time_s):
+    """Write postProcessing/validation.csv: header quantity,value,reference,rel_error, one row per
+    (quantity, value, reference, rel_error) in rows (None -> empty cell), then wall_time_s,<seconds>,,
+    (empty when unknown). Also prints the rows as an aligned table. Returns the file's path."""
+    table = [(str(q), _fmt(v), _fmt(r), _fmt(e)) for q, v, r, e in rows]
+    table.append(("wall_time_s", _fmt(wall_time_s), "", ""))
+    path = os.path.join(case_dir, "postProcessing", "validation.csv")
+    header = ("quantity", "value", "reference", "rel_error")
+    write_csv(path, header, table)
+    width = [max(len(r[i]) for r in [header] + table) for i in range(4)]
+    for r in [header] + table:
+        print("  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, width))))
+    print(f"written {path}")
+    if wall_time_s is None:
+        print("warning: wall time unknown (no wall_time_s in postProcessing/solverPerformance.csv)")
+    return path
+
+
+def read_validation(case_dir):
+    """{quantity: (value, reference, rel_error)} from postProcessing/validation.csv, floats or None."""
+    path = os.path.join(case_dir, "postProcessing", "validation.csv")
+    if not os.path.isfile(path):
+        raise PostError(f"{path}: file not found (run the case's Allrun first)")
+    num = lambda s: float(s) if s not in (None, "") else None
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        if reader.fieldnames is None or "quantity" not in reader.fieldnames:
+            raise PostError(f"{path}: header row 'quantity,value,reference,rel_error' expected")
+        try:
+            return {r["quantity"]: (num(r["value"]), num(r["reference"]), num(r["rel_error"])) for r in reader}
+        except ValueError as e:
+            raise PostError(f"{path}: non-numeric entry ({e})")
+
+
+def rel_error(value, reference):
+    """(value - reference)/reference (NaN stays NaN, so that it fails a check), None where the reference is 0
+    or unknown."""
+    if reference is None or reference == 0 or value is None:
+        return None
+    return (value - reference) / reference
+
+
+# ---------------------------------------------------------------------------------------------------------- CLI
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    for name in ("times", "show", "walltime"):
+        s = sub.add_parser(name)
+        s.add_argument("-case", default=".", help="case directory (default: .)")
+        if name == "show":
+            s.add_argument("-time", help="time directory name (default: latest)")
+    a = p.parse_args()
+    if a.cmd == "times":
+        for t, name in list_times(a.case):
+            print(f"{t:.10g}\t{name}")
+    elif a.cmd == "show":
+        name = a.time if a.time is not None else list_times(a.case)[-1][1]
+        print(f"time directory {name}")
+        for key, arr in read_time(a.case, name).items():
+            print(f"  {key:16s} {str(arr.dtype):8s} {str(arr.shape):14s} min {_fmt(arr.min())}  max {_fmt(arr.max())}")
+    else:
+        w = read_solver_wall_time(a.case)
+        if w is None:
+            raise PostError(f"{os.path.join(a.case, 'postProcessing', 'solverPerformance.csv')}: "
+                            "no readable wall_time_s column")
+        print(_fmt(w))
+
+
+if __name__ == "__main__":
+    run_cli(main)
