@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace mmps {
 
@@ -17,14 +18,20 @@ int PhysicalProperties::phaseIndex(const std::string& name) const {
 
 namespace {
 
+std::string str(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+
 double positive(const DictEntry& d, const std::string& key) {
     const double v = d.at(key).asDouble();
-    if (!(v > 0) || !std::isfinite(v)) d.at(key).fail("expected a number > 0, got " + std::to_string(v));
+    if (!(v > 0) || !std::isfinite(v)) d.at(key).fail("expected a number > 0, got " + str(v));
     return v;
 }
 double nonNegative(const DictEntry& d, const std::string& key) {
     const double v = d.at(key).asDouble();
-    if (!(v >= 0) || !std::isfinite(v)) d.at(key).fail("expected a number >= 0, got " + std::to_string(v));
+    if (!(v >= 0) || !std::isfinite(v)) d.at(key).fail("expected a number >= 0, got " + str(v));
     return v;
 }
 double positiveOr(const DictEntry& d, const std::string& key, double def) {
@@ -33,7 +40,7 @@ double positiveOr(const DictEntry& d, const std::string& key, double def) {
 }
 double fractionOr(const DictEntry& d, const std::string& key, double def) {
     const double v = d.get(key, def);
-    if (!(v > 0 && v <= 1)) d.at(key).fail("expected a number in (0, 1], got " + std::to_string(v));
+    if (!(v > 0 && v <= 1)) d.at(key).fail("expected a number in (0, 1], got " + str(v));
     return v;
 }
 std::vector<double> vectorOfDim(const DictEntry& d, int dimension, const std::string& what) {

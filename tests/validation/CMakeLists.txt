@@ -1,1 +1,21 @@
+# Validation cases: each template at a coarse spacing, checked against its reference.
+# The tolerances and why they are what they are stand beside each test.
+set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTemplate.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 
+# Hydrostatic tank 2D, l0 = H/25: bottom pressure within 2 % of rho g H over the last 20 % of the run
+# (the issue's target), no particle leaves the tank, pressure profile rms within 3 % of rho g H.
+add_test(NAME hydrostaticTank2D COMMAND ${run} hydrostaticTank2D 0.02 --
+         "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03")
+# Hydrostatic tank 3D at the template spacing l0 = H/20, to t = 0.5 s: the same targets.
+add_test(NAME hydrostaticTank3D COMMAND ${run} hydrostaticTank3D 0.01 system/controlDict:endTime=0.5 --
+         "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03")
+# Dam break, l0 = a/20: the surge front is recorded against Martin & Moyce (1952) in validation.csv.
+# Checked: the run completes, no particle leaves the tank, and the front leads the experiment by at most
+# 20 % (measured 14.7 % at this spacing, 19.6 % at the template's a/40; the issue's 5 % target is NOT met:
+# see README "Known limitations").
+add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<=0.20")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D PROPERTIES LABELS validation TIMEOUT 900)
+
+add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
