@@ -28,4 +28,4 @@ for spacing in 0.0073 0.00365; do
   median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
   echo "$spacing,$particles,$fluid,$steps,$(median "${walls[@]}"),$(median "${rates[@]}"),$repeats,$(nproc)" >> "$out"
 done
-column -s, -t < "$out"
+{ command -v column >/dev/null && column -s, -t || tr , "\t"; } < "$out"
