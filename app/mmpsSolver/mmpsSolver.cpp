@@ -29,7 +29,11 @@ int solve(const CaseSettings& s) {
     std::printf("  dimension %dD\n  start    t = %s (%s/particles.vtu)\n", D, timeName(startTime).c_str(), startName.c_str());
     std::printf("  particles %zu: fluid %zu, wall %zu, dummy %zu\n", p.size(), p.count(fluidKind), p.count(wallKind),
                 p.count(dummyKind));
-    std::printf("  backend  %s\n  models   %s\n", "cpu (OpenMP)", solver.models().describe().c_str());
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    std::printf("  backend  cpu (OpenMP, %d threads)\n  models   %s\n", threads, solver.models().describe().c_str());
     const MpsConstants& c = solver.constants();
     std::printf("  kernel   re = %.3g l0 (n0 = %.6g, N0 = %d), re_lap = %.3g l0 (n0 = %.6g, lambda = %.6g l0^2)\n\n",
                 c.reG / c.l0, c.n0G, c.neighboursG, c.reL / c.l0, c.n0L, c.lambdaL / (c.l0 * c.l0));
@@ -42,7 +46,8 @@ int main(int argc, char** argv) {
     return runApplication("mmpsSolver", [&] {
         Arguments args(argc, argv, {"-case"}, {}, "[-case DIR]");
         const std::string caseDir = args.caseDir();
-        // Read and check every dictionary before anything is written.
+        printHeader("mmpsSolver", caseDir);
+        // Read and check every dictionary (defaults go to the log) before anything is written.
         const CaseSettings s = readCase(caseDir);
         if (s.control.backend == "cuda")
             throw InputError("system/controlDict", "backend", 0,
@@ -50,7 +55,6 @@ int main(int argc, char** argv) {
 #ifdef _OPENMP
         if (s.control.threads > 0) omp_set_num_threads(s.control.threads);
 #endif
-        printHeader("mmpsSolver", caseDir);
         if (s.control.backend == "auto") log::info("  backend auto: no CUDA backend in this build, running on the CPU");
         return s.generate.dimension == 2 ? solve<2>(s) : solve<3>(s);
     });

@@ -57,8 +57,8 @@ void PressurePoisson<D>::assemble(const ParticleView<D>& p, const MpsConstants& 
 #pragma omp parallel for schedule(static)
     for (int r = 0; r < rows; ++r) {
         const int i = particleOfRow_[r];
-        std::vector<std::pair<int, double>> entries;
-        entries.reserve(64);
+        thread_local std::vector<std::pair<int, double>> entries;  // reused: no allocation per row
+        entries.clear();
         double diag = diagonal ? diagonal[i] : 0.0;
         p.grid.forEachNear(p.position, p.position[i], c.reL, [&](int j, const Vec<D>&, double dist) {
             if (j == i || !carriesPressure(p.kind[j])) return;

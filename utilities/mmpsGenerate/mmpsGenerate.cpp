@@ -56,11 +56,11 @@ int main(int argc, char** argv) {
     return runApplication("mmpsGenerate", [&] {
         Arguments args(argc, argv, {"-case"}, {}, "[-case DIR]");
         const std::string caseDir = args.caseDir();
+        printHeader("mmpsGenerate", caseDir);
         const int dim = readDimension(caseDir);
         const PhysicalProperties phys = readPhysicalProperties(caseDir, dim);
         const GenerateSettings g = readGenerateDict(caseDir, &phys);
         const SchemeSettings sch = readSchemes(caseDir);
-        printHeader("mmpsGenerate", caseDir);
         return dim == 2 ? generate<2>(caseDir, g, sch, phys) : generate<3>(caseDir, g, sch, phys);
     });
 }
