@@ -21,8 +21,7 @@ int solve(const CaseSettings& s) {
     if (times.empty())
         throw InputError("0/particles.vtu", "", 0, "no time directory with particles in the case; run mmpsGenerate first");
     const auto& [startName, startTime] = times.front();
-    double fileTime = 0;
-    ParticleSet<D> ps = readParticles<D>((fs::path(s.caseDir) / startName / "particles.vtu").string(), &fileTime);
+    ParticleSet<D> ps = readParticles<D>((fs::path(s.caseDir) / startName / "particles.vtu").string());
     SemiImplicitSolver<D> solver(s, std::move(ps), startTime);
 
     const auto& p = solver.particles();

@@ -110,7 +110,7 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.gamma = d.get("gamma", s.gamma);
     if (!(s.gamma >= 0 && s.gamma <= 1)) d.at("gamma").fail("expected a number in [0, 1]");
 
-    const DictEntry fsRoot = d.has("freeSurface") ? d.at("freeSurface") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "freeSurface");
+    const DictEntry fsRoot = d.optionalMap("freeSurface");
     fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});
     s.surfaceDensityRatio = fractionOr(fsRoot, "densityRatio", s.surfaceDensityRatio);
     s.surfaceNeighbourRatio = fractionOr(fsRoot, "neighbourRatio", s.surfaceNeighbourRatio);
@@ -118,11 +118,11 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     if (s.surfaceSplashRatio > s.surfaceDensityRatio)
         fsRoot.fail("splashRatio must not exceed densityRatio");
 
-    const DictEntry pg = d.has("pressureGradient") ? d.at("pressureGradient") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "pressureGradient");
+    const DictEntry pg = d.optionalMap("pressureGradient");
     pg.allowKeys({"stabilisingTerm"});
     s.stabilisingTerm = pg.get("stabilisingTerm", s.stabilisingTerm);
 
-    const DictEntry col = d.has("collision") ? d.at("collision") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "collision");
+    const DictEntry col = d.optionalMap("collision");
     col.allowKeys({"enabled", "alpha", "epsilon"});
     s.collision = col.get("enabled", s.collision);
     s.collisionAlpha = fractionOr(col, "alpha", s.collisionAlpha);
@@ -154,12 +154,8 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
     }
 
     const std::vector<std::string> sideNames = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
-    if (d.has("boundary")) {
-        const DictEntry b = d.at("boundary");
-        b.requireMap();
-        b.allowKeys(std::vector<std::string>(sideNames.begin(), sideNames.begin() + 2 * g.dimension));
-    }
-    const DictEntry b = d.has("boundary") ? d.at("boundary") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "boundary");
+    const DictEntry b = d.optionalMap("boundary");
+    b.allowKeys(std::vector<std::string>(sideNames.begin(), sideNames.begin() + 2 * g.dimension));
     for (int k = 0; k < g.dimension; ++k)
         for (int s = 0; s < 2; ++s) {
             const std::string t = b.getChoice(sideNames[2 * k + s], "noSlip", {"noSlip", "freeSlip"});
@@ -202,14 +198,12 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
             double len2 = 0;
             for (double a : r.axis) len2 += a * a;
             if (!(len2 > 0)) e.at("axis").fail("expected a non-zero axis vector (its length is the height)");
-            const double len = std::sqrt(len2);
             for (int k = 0; k < 3; ++k) {
                 const double top = r.base[k] + r.axis[k];
                 const double ext = r.radius * std::sqrt(std::max(0.0, 1 - r.axis[k] * r.axis[k] / len2));
                 lo[k] = std::min(r.base[k], top) - ext;
                 hi[k] = std::max(r.base[k], top) + ext;
             }
-            (void)len;
         }
         for (int k = 0; k < g.dimension; ++k)
             if (lo[k] < g.domainMin[k] - tol || hi[k] > g.domainMax[k] + tol)
@@ -266,7 +260,7 @@ SolutionSettings readSolution(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSolution");
     d.allowKeys({"pressure"});
     SolutionSettings s;
-    const DictEntry p = d.has("pressure") ? d.at("pressure") : DictEntry(YAML::Node(YAML::NodeType::Map), d.file(), "pressure");
+    const DictEntry p = d.optionalMap("pressure");
     p.allowKeys({"solver", "preconditioner", "tolerance", "maxIter"});
     s.solver = p.getChoice("solver", s.solver, {"CG", "CHOLMOD"});
     s.preconditioner = p.getChoice("preconditioner", s.preconditioner, {"incompleteCholesky", "diagonal", "none"});

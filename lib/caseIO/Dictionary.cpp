@@ -59,6 +59,11 @@ DictEntry DictEntry::at(const std::string& key) const {
     return DictEntry(node_[key], file_, child(key));
 }
 
+DictEntry DictEntry::optionalMap(const std::string& key) const {
+    if (has(key)) return at(key);
+    return DictEntry(YAML::Node(YAML::NodeType::Map), file_, child(key));
+}
+
 DictEntry DictEntry::operator[](std::size_t i) const {
     return DictEntry(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
 }

@@ -27,6 +27,8 @@ public:
 
     // Required sub-entry.
     DictEntry at(const std::string& key) const;
+    // Optional sub-dictionary: the entry, or an empty one (all its keys take their defaults).
+    DictEntry optionalMap(const std::string& key) const;
     // i-th element of a sequence.
     DictEntry operator[](std::size_t i) const;
     std::size_t size() const { return node_.size(); }
