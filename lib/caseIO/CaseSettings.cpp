@@ -99,7 +99,8 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
-    d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision"});
+    d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision", "densitySmoothing",
+                 "surfaceTension", "compressibility"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -128,6 +129,35 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.collisionAlpha = fractionOr(col, "alpha", s.collisionAlpha);
     s.collisionEpsilon = col.get("epsilon", s.collisionEpsilon);
     if (!(s.collisionEpsilon >= 0 && s.collisionEpsilon <= 1)) col.at("epsilon").fail("expected a number in [0, 1]");
+
+    const DictEntry ds = d.optionalMap("densitySmoothing");
+    ds.allowKeys({"enabled", "selfWeight"});
+    s.densitySmoothing = ds.get("enabled", s.densitySmoothing);
+    s.densitySelfWeight = ds.get("selfWeight", s.densitySelfWeight);
+    if (!(s.densitySelfWeight >= 0 && s.densitySelfWeight <= 1e3)) ds.at("selfWeight").fail("expected a number in [0, 1000]");
+
+    const DictEntry st = d.optionalMap("surfaceTension");
+    st.allowKeys({"smoothingRadius", "fitRadius"});
+    s.surfaceSmoothingRadius = positiveOr(st, "smoothingRadius", s.surfaceSmoothingRadius);
+    s.surfaceFitRadius = positiveOr(st, "fitRadius", s.surfaceFitRadius);
+    for (const char* k : {"smoothingRadius", "fitRadius"}) {
+        const double v = std::string(k) == "fitRadius" ? s.surfaceFitRadius : s.surfaceSmoothingRadius;
+        if (v < 1.5 || v > 6.0) st.at(k).fail("expected a radius between 1.5 and 6 particle spacings");
+    }
+
+    const DictEntry comp = d.optionalMap("compressibility");
+    comp.allowKeys({"soundSpeed", "densityVariation"});
+    s.densityVariation = positiveOr(comp, "densityVariation", s.densityVariation);
+    if (s.densityVariation > 0.5) comp.at("densityVariation").fail("expected a fraction in (0, 0.5]");
+    if (comp.has("soundSpeed")) {
+        const DictEntry cs = comp.at("soundSpeed");
+        if (!cs.isMap()) cs.fail("expected a map of phase name to sound speed, e.g. {air: 340}");
+        for (const auto& [name, e] : cs.entries()) {
+            const double c = e.asDouble();
+            if (!(c > 0)) e.fail("expected a sound speed > 0 (m/s)");
+            s.soundSpeed.emplace_back(name, c);
+        }
+    }
     return s;
 }
 
@@ -280,6 +310,18 @@ CaseSettings readCase(const std::string& caseDir) {
     c.control = readControlDict(caseDir);
     c.schemes = readSchemes(caseDir);
     c.solution = readSolution(caseDir);
+    for (const auto& [name, cs] : c.schemes.soundSpeed) {
+        const int k = c.physics.phaseIndex(name);
+        if (k < 0)
+            throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + name, 0,
+                             "unknown phase '" + name + "'; phases are listed in constant/physicalProperties");
+        if (!c.physics.phases[k].compressible)
+            throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + name, 0,
+                             "phase '" + name + "' is not compressible; set compressible: true for it in "
+                             "constant/physicalProperties or remove this entry");
+    }
+    if (c.physics.phases.size() > 8)
+        throw InputError("constant/physicalProperties", "phases", 0, "at most 8 phases are supported");
     return c;
 }
 

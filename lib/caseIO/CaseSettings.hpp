@@ -33,6 +33,16 @@ struct SchemeSettings {
     bool collision = true;       // Eqs. (20)-(21)
     double collisionAlpha = 0.85;
     double collisionEpsilon = 0.2;
+    // Multi-density model, Eq. (3): run only where several phases are present.
+    bool densitySmoothing = true;
+    double densitySelfWeight = 1.0;  // W_self / n0
+    // Surface tension, section 2.5: radius r_s / l0 of the Gaussian colour smoothing, Eq. (16).
+    double surfaceSmoothingRadius = 3.1;
+    double surfaceFitRadius = 3.1;  // r / l0 of the least-squares Taylor fit of Eq. (17)
+    // Compressible phases, Eq. (11): sound speed per phase name; phases not listed take
+    // C_s = sqrt(dP / (rho_phase densityVariation)), dP the scene's pressure scale (README, soundSpeedRule).
+    std::vector<std::pair<std::string, double>> soundSpeed;
+    double densityVariation = 0.01;
 };
 
 // system/mpsSolution

@@ -3,6 +3,7 @@
 #include "backends/CpuLauncher.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "models/DensitySmoothing.hpp"
 #include "models/PressureGradient.hpp"
 #include "models/Viscosity.hpp"
 #include "operators/MpsOperators.hpp"
@@ -45,8 +46,11 @@ std::string ActiveModels::describe() const {
         if (on) s += std::string(s.empty() ? "" : ", ") + name;
     };
     add(gravity, "gravity");
+    add(densitySmoothing, "density smoothing (Eq. 3)");
+    add(surfaceTension, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
     add(viscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
+    add(compressible, "compressible term (Eq. 11)");
     add(freeSurface, "free-surface detection");
     s += ", pressure gradient (Eq. 12";
     s += stabilisingTerm ? " with stabilising term)" : ")";
@@ -102,17 +106,38 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     std::size_t sites = 1;
     for (int k = 0; k < D; ++k) sites *= std::size_t(box_.cells[k]);
     models_.freeSurface = fluid < sites;
-    bool compressible = false;
-    for (const Phase& ph : s_.physics.phases) compressible = compressible || ph.compressible;
-    if (!models_.freeSurface && !compressible)
-        throw InputError("constant/physicalProperties", "phases", 0,
-                         "the incompressible fluid fills the closed box, so its pressure level is undefined; "
-                         "leave part of the box empty (an empty region in system/generateDict)");
     int phasesPresent = 0;
     for (char c : phasePresent) phasesPresent += c;
-    if (phasesPresent > 1)
-        log::warning("several phases are present; density smoothing, surface tension and the compressible "
-                     "term are not part of this version, so the flow is solved as variable-density IMPS");
+    for (std::size_t k = 0; k < phasePresent.size(); ++k)
+        if (phasePresent[k] && s_.physics.phases[k].compressible) models_.compressible = true;
+    if (!models_.freeSurface && !models_.compressible)
+        throw InputError("constant/physicalProperties", "phases", 0,
+                         "the incompressible fluid fills the closed box, so its pressure level is undefined; "
+                         "leave part of the box empty (an empty region in system/generateDict) or mark a phase "
+                         "compressible: true (Eq. 11)");
+    models_.densitySmoothing = phasesPresent > 1 && s_.schemes.densitySmoothing;
+
+    // Surface tension: only between phases that are both present, with sigma > 0.
+    const int phases = int(s_.physics.phases.size());
+    surfaceTension_.phases = phases;
+    for (const SurfaceTensionPair& st : s_.physics.surfaceTension) {
+        if (!(st.sigma > 0) || !phasePresent[st.phaseA] || !phasePresent[st.phaseB]) continue;
+        surfaceTension_.sigma[st.phaseA * phases + st.phaseB] = st.sigma;
+        surfaceTension_.sigma[st.phaseB * phases + st.phaseA] = st.sigma;
+        models_.surfaceTension = true;
+        // Brackbill et al. (1992) capillary limit: dt <= sqrt((rho_a + rho_b) l0^3 / (4 pi sigma)).
+        const double rhoSum = s_.physics.phases[st.phaseA].rho + s_.physics.phases[st.phaseB].rho;
+        const double dtc = std::sqrt(rhoSum * l0 * l0 * l0 / (4.0 * M_PI * st.sigma));
+        capillaryTimeStep_ = capillaryTimeStep_ > 0 ? std::min(capillaryTimeStep_, dtc) : dtc;
+    }
+    if (models_.surfaceTension) {
+        surfaceParameters_.rs = s_.schemes.surfaceSmoothingRadius * l0;
+        surfaceParameters_.rFit = s_.schemes.surfaceFitRadius * l0;
+        surfaceParameters_.re = c_.reG;
+        surfaceParameters_.n0 = c_.n0G;
+        surfaceParameters_.minGradient = 1e-3 / l0;
+    }
+    chooseSoundSpeeds();
 
     // The neighbour grid covers the box, its wall layers and one spacing of margin.
     Vec<D> lo, hi;
@@ -120,24 +145,74 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         lo[k] = box_.lower[k] - (box_.wallLayers + 1) * l0;
         hi[k] = box_.upper[k] + (box_.wallLayers + 1) * l0;
     }
-    grid_ = std::make_unique<CellGrid<D>>(lo, hi, std::max(c_.reG, c_.reL));
+    double cell = std::max(c_.reG, c_.reL);
+    if (models_.surfaceTension) cell = std::max({cell, surfaceParameters_.rs, surfaceParameters_.rFit});
+    grid_ = std::make_unique<CellGrid<D>>(lo, hi, cell);
     updateMaterial();
 }
 
 template <int D>
 void SemiImplicitSolver<D>::updateMaterial() {
     const std::size_t n = ps_.size();
-    rho_.resize(n), mu_.resize(n);
+    phaseRho_.resize(n), mu_.resize(n);
     double rhoWall = 0, muWall = 0;
     for (const Phase& ph : s_.physics.phases)
         if (ph.rho > rhoWall) rhoWall = ph.rho, muWall = ph.mu;
     for (std::size_t i = 0; i < n; ++i) {
         if (ps_.kind[i] == fluidKind) {
             const Phase& ph = s_.physics.phases[ps_.phase[i]];
-            rho_[i] = ph.rho, mu_[i] = ph.mu;
+            phaseRho_[i] = ph.rho, mu_[i] = ph.mu;
         } else {
-            rho_[i] = rhoWall, mu_[i] = muWall;
+            phaseRho_[i] = rhoWall, mu_[i] = muWall;
         }
+    }
+    rho_ = phaseRho_;
+}
+
+// Eq. (3) on the positions of the step's start; walls keep the density of the densest phase.
+template <int D>
+void SemiImplicitSolver<D>::smoothDensity() {
+    const int n = int(ps_.size());
+    std::vector<double> smoothed(n);
+    const ParticleView<D> v = view(ps_.velocity);
+    const double re = c_.reG, selfWeight = s_.schemes.densitySelfWeight * c_.n0G;
+    const double* phaseRho = phaseRho_.data();
+    cpu::forEachParticle(n, [&](int i) {
+        smoothed[i] = v.kind[i] == fluidKind ? smoothedDensity(i, v, phaseRho, re, selfWeight) : phaseRho[i];
+    });
+    rho_.swap(smoothed);
+}
+
+// Sound speeds of the compressible phases (Eq. 11): given in mpsSchemes, or from the rule
+// C_s = sqrt(dP / (rho densityVariation)), with dP the scene's pressure scale
+// max(rho_max |g| L, (D-1) sigma_max / (0.1 L), rho_max |u0|^2), L the largest extent of the box:
+// a pressure change of dP then changes the phase's density by densityVariation.
+template <int D>
+void SemiImplicitSolver<D>::chooseSoundSpeeds() {
+    const auto& phases = s_.physics.phases;
+    soundSpeed_.assign(phases.size(), 0.0);
+    if (!models_.compressible) return;
+    double L = 0, rhoMax = 0, sigmaMax = 0, u2 = 0;
+    for (int k = 0; k < D; ++k) L = std::max(L, box_.upper[k] - box_.lower[k]);
+    for (const Phase& ph : phases) rhoMax = std::max(rhoMax, ph.rho);
+    for (const SurfaceTensionPair& st : s_.physics.surfaceTension) sigmaMax = std::max(sigmaMax, st.sigma);
+    for (std::size_t i = 0; i < ps_.size(); ++i) u2 = std::max(u2, norm2(ps_.velocity[i]));
+    const double dP = std::max({rhoMax * std::sqrt(norm2(gravity_)) * L, (D - 1) * sigmaMax / (0.1 * L), rhoMax * u2});
+    for (std::size_t k = 0; k < phases.size(); ++k) {
+        if (!phases[k].compressible) continue;
+        double cs = dP > 0 ? std::sqrt(dP / (phases[k].rho * s_.schemes.densityVariation)) : 0;
+        bool given = false;
+        for (const auto& [name, value] : s_.schemes.soundSpeed)
+            if (name == phases[k].name) cs = value, given = true;
+        if (!(cs > 0))
+            throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + phases[k].name, 0,
+                             "the scene has no gravity, surface tension or initial velocity to set a sound speed from; "
+                             "give one for this compressible phase");
+        soundSpeed_[k] = cs;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "phase %s is compressible (Eq. 11) with sound speed %.4g m/s%s", phases[k].name.c_str(), cs,
+                      given ? " (mpsSchemes)" : " (rule: dP / (rho densityVariation))");
+        log::info(buf);
     }
 }
 
@@ -186,6 +261,7 @@ double SemiImplicitSolver<D>::stableTimeStep() const {
     // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
     double g = std::sqrt(norm2(gravity_));
     if (g > 0) dt = std::min(dt, std::sqrt(2.0 * s_.control.maxCourant * l0 / g));
+    if (capillaryTimeStep_ > 0) dt = std::min(dt, capillaryTimeStep_);
     return dt;
 }
 
@@ -203,6 +279,10 @@ void SemiImplicitSolver<D>::advance(double dt) {
         buildGrid("before the step");
     }
     uStar_.resize(n), uNew_.resize(n);
+    if (models_.densitySmoothing) {
+        ScopedTimer t(timers_.forces);
+        smoothDensity();
+    }
 
     // Prediction: u* = u^n + dt (F^V/rho + g); r* = r^n + dt u*.
     {
@@ -212,10 +292,20 @@ void SemiImplicitSolver<D>::advance(double dt) {
         const Vec<D> g = gravity_;
         const MpsConstants c = c_;
         const BoxWalls<D> walls = walls_;
+        const bool surfaceTension = models_.surfaceTension;
+        if (surfaceTension)
+            computeCurvature(v, surfaceTension_, surfaceParameters_, curvature_,
+                             [](int count, auto&& f) { cpu::forEachParticle(count, f); });
+        const double* curvature = curvature_.kappa.data();
+        const char* transition = curvature_.transition.data();
+        const double* phaseRho = phaseRho_.data();
+        const SurfaceTensionTable& table = surfaceTension_;
+        const SurfaceTensionParameters sp = surfaceParameters_;
         cpu::forEachParticle(n, [&](int i) {
             if (v.kind[i] != fluidKind) { uStar_[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
+            if (surfaceTension && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
             uStar_[i] = v.velocity[i] + a * dt;
         });
         for (int i = 0; i < n; ++i)
@@ -245,7 +335,18 @@ void SemiImplicitSolver<D>::advance(double dt) {
             // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
             source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt);
         });
-        ppe_.assemble(v, c, inSystem_, source_, nullptr);
+        const double* diagonal = nullptr;
+        if (models_.compressible) {
+            // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal.
+            compressibleDiagonal_.assign(n, 0.0);
+            for (int i = 0; i < n; ++i) {
+                if (v.kind[i] != fluidKind) continue;
+                const double cs = soundSpeed_[v.phase[i]];
+                if (cs > 0) compressibleDiagonal_[i] = 1.0 / (rho_[i] * cs * cs * dt * dt);
+            }
+            diagonal = compressibleDiagonal_.data();
+        }
+        ppe_.assemble(v, c, inSystem_, source_, diagonal);
     }
     {
         ScopedTimer t(timers_.ppeSolve);
@@ -306,7 +407,9 @@ void SemiImplicitSolver<D>::write() const {
     for (std::size_t i = 0; i < surface_.size() && i < ps_.size(); ++i) surface[i] = surface_[i];
     ExtraFields extra;
     if (n_.size() == ps_.size()) extra["numberDensity"] = &n_;
-    if (surface_.size() == ps_.size()) extra["freeSurface"] = &surface;
+    if (surface_.size() == ps_.size() && models_.freeSurface) extra["freeSurface"] = &surface;
+    if (models_.densitySmoothing) extra["density"] = &rho_;
+    if (models_.surfaceTension && curvature_.kappa.size() == ps_.size()) extra["curvature"] = &curvature_.kappa;
     writeParticles<D>((dir / "particles.vtu").string(), ps_, time_, extra);
     writePvd(s_.caseDir);
 }

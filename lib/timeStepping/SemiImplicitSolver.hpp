@@ -4,6 +4,7 @@
 #include "caseIO/CaseSettings.hpp"
 #include "models/Collision.hpp"
 #include "models/FreeSurface.hpp"
+#include "models/SurfaceTension.hpp"
 #include "neighbours/CellGrid.hpp"
 #include "operators/ParticleView.hpp"
 #include "particles/ParticleSet.hpp"
@@ -23,6 +24,9 @@ struct ActiveModels {
     bool freeSurface = false;   // the fluid does not fill the box
     bool stabilisingTerm = false;
     bool collision = false;
+    bool densitySmoothing = false; // several phases present and densitySmoothing.enabled
+    bool surfaceTension = false;   // sigma > 0 between two phases that are present
+    bool compressible = false;     // a compressible phase is present (Eq. 11)
     std::string describe() const;
 };
 
@@ -51,10 +55,16 @@ public:
     const StepTimers& timers() const { return timers_; }
     const PpeResult& lastPpe() const { return lastPpe_; }
     const std::vector<double>& numberDensity() const { return n_; }
+    const std::vector<double>& density() const { return rho_; }
+    const std::vector<double>& curvature() const { return curvature_.kappa; }
+    // Sound speed per phase (0 for incompressible phases).
+    const std::vector<double>& soundSpeed() const { return soundSpeed_; }
 
 private:
     ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
     void updateMaterial();
+    void smoothDensity();
+    void chooseSoundSpeeds();
     void buildGrid(const char* stage);
     void checkState() const;
     void write() const;
@@ -69,14 +79,19 @@ private:
     CollisionParameters collision_;
     Vec<D> gravity_;
     double maxKinematicViscosity_ = 0;
+    double capillaryTimeStep_ = 0;  // 0: no surface tension
+    SurfaceTensionTable surfaceTension_;
+    SurfaceTensionParameters surfaceParameters_;
+    std::vector<double> soundSpeed_;
     ActiveModels models_;
     std::unique_ptr<CellGrid<D>> grid_;
     PressurePoisson<D> ppe_;
     PpeResult lastPpe_;
     // per-particle work arrays of the step
-    std::vector<double> rho_, mu_, n_, source_;
+    std::vector<double> phaseRho_, rho_, mu_, n_, source_, compressibleDiagonal_;
     std::vector<int> neighbourCount_;
     std::vector<char> surface_, inSystem_;
+    CurvatureField<D> curvature_;
     std::vector<Vec<D>> uStar_, uNew_;
     double time_ = 0;
     long steps_ = 0;

@@ -1,0 +1,148 @@
+// Surface tension (section 2.5): CCSF curvature of a circle, a sphere and a flat interface filled on a lattice,
+// and the CSF force: nonzero only in the transition region, zero in a single-phase scene.
+#include "Lattice.hpp"
+#include "backends/CpuLauncher.hpp"
+#include "models/DensitySmoothing.hpp"
+#include "models/SurfaceTension.hpp"
+#include "operators/Kernel.hpp"
+
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+using namespace mmps;
+using test::Lattice;
+
+namespace {
+
+constexpr double l0 = 0.01;
+const auto cpuForEach = [](int n, auto&& f) { cpu::forEachParticle(n, f); };
+
+// Two phases on a lattice of m^D particles, with the curvature field and the CSF accelerations (sigma = 1).
+template <int D>
+struct TwoPhaseScene {
+    Lattice<D> lat;
+    SurfaceTensionTable table;
+    SurfaceTensionParameters sp;
+    CurvatureField<D> field;
+    std::vector<Vec<D>> accel;
+    template <class InPhase1>
+    TwoPhaseScene(int m, InPhase1 inPhase1, double sigma = 1.0)
+        : lat(m, l0, 3.1 * l0, 0.0) {
+        for (std::size_t i = 0; i < lat.x.size(); ++i) lat.phase[i] = inPhase1(lat.x[i]) ? 1 : 0;
+        lat.refresh();
+        table.phases = 2;
+        table.sigma[1] = table.sigma[2] = sigma;
+        const LatticeConstants kc = latticeConstants(D, l0, 2.1 * l0);
+        sp = {3.1 * l0, 3.1 * l0, 2.1 * l0, kc.n0, 1e-3 / l0};
+        computeCurvature(lat.view, table, sp, field, cpuForEach);
+        accel.resize(lat.x.size());
+        for (int i = 0; i < lat.view.n; ++i)
+            accel[i] = field.transition[i] ? surfaceTensionAcceleration(i, lat.view, lat.rho.data(), field.kappa[i], table, sp)
+                                           : Vec<D>::zero();
+    }
+};
+
+// A disk (2D) or ball (3D) of radius R = ratio l0 of phase 1 in phase 0, off-lattice centre. Returns the mean
+// curvature of the transition particles of both sides, seen from phase 1 (reversed for phase 0), in units of the
+// exact (D-1)/R: the interface curvature that the force acts with.
+template <int D>
+double sphereCurvatureRatio(double ratio, double* spread = nullptr) {
+    const double R = ratio * l0;
+    const int m = int(2 * ratio) + 14;
+    Vec<D> c;
+    for (int k = 0; k < D; ++k) c[k] = 0.5 * (m - 1) * l0 + 0.3 * l0;
+    TwoPhaseScene<D> s(m, [&](const Vec<D>& x) { return norm(x - c) < R; });
+    double sum = 0, sum2 = 0;
+    int count = 0;
+    for (int i = 0; i < s.lat.view.n; ++i) {
+        if (!s.field.transition[i]) continue;
+        const double k = (s.lat.phase[i] == 1 ? 1.0 : -1.0) * s.field.kappa[i] * R / (D - 1);
+        sum += k, sum2 += k * k, ++count;
+    }
+    const double mean = sum / count;
+    if (spread) *spread = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+    return mean;
+}
+
+} // namespace
+
+TEST_CASE("CCSF curvature of a circle filled on a lattice is 1/R", "[unit][surfaceTension]") {
+    for (double ratio : {10.0, 20.0, 40.0}) {
+        double spread = 0;
+        const double k = sphereCurvatureRatio<2>(ratio, &spread);
+        INFO("R/l0 = " << ratio << ": mean kappa R = " << k << ", spread " << spread);
+        CHECK(std::abs(k - 1.0) < 0.05);
+    }
+    // Stated, not asserted to 5 %: at R/l0 = 5 the interface band is a third of the radius.
+    double spread = 0;
+    const double k5 = sphereCurvatureRatio<2>(5.0, &spread);
+    std::printf("circle R/l0 = 5: mean kappa R = %.4f (error %.1f %%, spread %.3f)\n", k5, 100 * (k5 - 1), spread);
+    CHECK(std::abs(k5 - 1.0) < 0.25);
+}
+
+TEST_CASE("CCSF mean curvature Eq. (19) of a sphere filled on a lattice is 2/R", "[unit][surfaceTension]") {
+    const double k = sphereCurvatureRatio<3>(10.0);
+    INFO("R/l0 = 10: mean kappa R/2 = " << k);
+    CHECK(std::abs(k - 1.0) < 0.05);
+    const double k5 = sphereCurvatureRatio<3>(5.0);
+    std::printf("sphere R/l0 = 5: mean kappa R/2 = %.4f (error %.1f %%)\n", k5, 100 * (k5 - 1));
+}
+
+TEST_CASE("a flat interface has |kappa| l0 < 0.01 and the force vanishes away from it", "[unit][surfaceTension]") {
+    const int m = 30;
+    const double yInterface = 14.5 * l0;
+    TwoPhaseScene<2> s(m, [&](const Vec<2>& x) { return x[1] < yInterface; });
+    double worst = 0;
+    for (int i = 0; i < s.lat.view.n; ++i) {
+        const Vec<2>& x = s.lat.x[i];
+        const bool interior = x[0] > 5 * l0 && x[0] < (m - 6) * l0;  // away from the lattice's open edges
+        if (!interior) continue;
+        if (s.field.transition[i]) worst = std::max(worst, std::abs(s.field.kappa[i]) * l0);
+        if (std::abs(x[1] - yInterface) > 2.1 * l0) CHECK(norm(s.accel[i]) == 0.0);
+    }
+    INFO("largest |kappa| l0 on the flat interface: " << worst);
+    CHECK(worst < 0.01);
+}
+
+TEST_CASE("CSF force points into the droplet and is zero in a single-phase scene", "[unit][surfaceTension]") {
+    const double R = 10 * l0;
+    const int m = 34;
+    Vec<2> c;
+    c[0] = c[1] = 0.5 * (m - 1) * l0 + 0.3 * l0;
+    TwoPhaseScene<2> drop(m, [&](const Vec<2>& x) { return norm(x - c) < R; });
+    int inward = 0, outward = 0;
+    for (int i = 0; i < drop.lat.view.n; ++i) {
+        const Vec<2> a = drop.accel[i];
+        if (norm(a) == 0) continue;
+        (dot(a, drop.lat.x[i] - c) < 0 ? inward : outward)++;
+        CHECK(norm(drop.lat.x[i] - c) < R + 2.2 * l0);
+        CHECK(norm(drop.lat.x[i] - c) > R - 2.2 * l0);
+    }
+    INFO(inward << " transition particles pushed inwards, " << outward << " outwards");
+    CHECK(outward <= inward / 20);
+
+    TwoPhaseScene<2> single(m, [](const Vec<2>&) { return false; });
+    for (int i = 0; i < single.lat.view.n; ++i) CHECK(norm(single.accel[i]) == 0.0);
+    TwoPhaseScene<2> noSigma(m, [&](const Vec<2>& x) { return norm(x - c) < R; }, 0.0);
+    for (int i = 0; i < noSigma.lat.view.n; ++i) CHECK(norm(noSigma.accel[i]) == 0.0);
+}
+
+TEST_CASE("density smoothing Eq. (3) keeps bulk densities and blends only at the interface", "[unit][surfaceTension]") {
+    const int m = 20;
+    TwoPhaseScene<2> s(m, [&](const Vec<2>& x) { return x[1] < 9.5 * l0; });
+    std::vector<double> phaseRho(s.lat.x.size());
+    for (std::size_t i = 0; i < phaseRho.size(); ++i) phaseRho[i] = s.lat.phase[i] == 1 ? 1.0 : 1000.0;
+    const double n0 = latticeConstants(2, l0, 2.1 * l0).n0;
+    for (int i = 0; i < s.lat.view.n; ++i) {
+        const double rho = smoothedDensity(i, s.lat.view, phaseRho.data(), 2.1 * l0, 1.0 * n0);
+        const double y = s.lat.x[i][1];
+        if (std::abs(y - 9.5 * l0) > 2.1 * l0) CHECK(rho == Approx(phaseRho[i]));
+        else {
+            CHECK(rho >= 1.0);
+            CHECK(rho <= 1000.0);
+            if (s.lat.phase[i] == 1 && y > 8 * l0) CHECK(rho > 1.0);  // the light side next to the interface is heavier
+        }
+    }
+}
