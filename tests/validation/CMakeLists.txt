@@ -14,8 +14,13 @@ add_test(NAME hydrostaticTank3D COMMAND ${run} hydrostaticTank3D 0.01 system/con
 # 20 % (measured 14.7 % at this spacing, 19.6 % at the template's a/40; the issue's 5 % target is NOT met:
 # see README "Known limitations").
 add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<=0.20")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D PROPERTIES LABELS validation TIMEOUT 900)
+# Square droplet 2D at l0 = 0.025 (R/l0 = 9, to t = 1): Laplace jump within 4 % and circularity >= 0.98.
+# Measured: -2.1 % and 0.989 here, -2.1 % and 0.989 at the template's l0 = 0.02 (the issue's targets there are
+# 3 % and 0.98). The 4 % leaves room for the thread-order noise of the curvature sums at this coarser spacing.
+add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
+         "pressure_jump.rel_error<=0.04" "circularity>=0.98")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D PROPERTIES LABELS validation TIMEOUT 900)
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")

@@ -43,5 +43,8 @@ expect mmpsGenerate regionOutside system/generateDict regions/0/max '[0.7, 0.292
 expect mmpsGenerate noFluid system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.1, 0.1], empty: true}\n' "no fluid particles"
 expect mmpsGenerate unresolvedRegion system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.146, 0.292], phase: water}\n  - {type: circle, centre: [0.3, 0.1], radius: 0.002, phase: water}\n' "too coarse"
 expect mmpsSolver missingFile system/mpsSolution - 'pressure: {solver: LU}\n' "expected one of CG, CHOLMOD"
+expect mmpsSolver soundSpeedUnknownPhase system/mpsSchemes compressibility '{soundSpeed: {air: 340}}' "unknown phase 'air'"
+expect mmpsSolver soundSpeedNotCompressible system/mpsSchemes compressibility '{soundSpeed: {water: 1500}}' "is not compressible"
+expect mmpsSolver smoothingRadiusRange system/mpsSchemes surfaceTension '{smoothingRadius: 9}' "between 1.5 and 6"
 echo "$fails failures"
 [ $fails -eq 0 ]
