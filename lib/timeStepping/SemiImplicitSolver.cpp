@@ -173,14 +173,15 @@ void SemiImplicitSolver<D>::updateMaterial() {
 template <int D>
 void SemiImplicitSolver<D>::smoothDensity() {
     const int n = int(ps_.size());
-    std::vector<double> smoothed(n);
+    smoothedRho_.resize(n);  // kept between steps: no allocation per step
+    double* smoothed = smoothedRho_.data();
     const ParticleView<D> v = view(ps_.velocity);
     const double re = c_.reG, selfWeight = s_.schemes.densitySelfWeight * c_.n0G;
     const double* phaseRho = phaseRho_.data();
     cpu::forEachParticle(n, [&](int i) {
         smoothed[i] = v.kind[i] == fluidKind ? smoothedDensity(i, v, phaseRho, re, selfWeight) : phaseRho[i];
     });
-    rho_.swap(smoothed);
+    rho_.swap(smoothedRho_);
 }
 
 // Sound speeds of the compressible phases (Eq. 11): given in mpsSchemes, or from the rule
@@ -338,12 +339,14 @@ void SemiImplicitSolver<D>::advance(double dt) {
         const double* diagonal = nullptr;
         if (models_.compressible) {
             // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal.
-            compressibleDiagonal_.assign(n, 0.0);
-            for (int i = 0; i < n; ++i) {
-                if (v.kind[i] != fluidKind) continue;
-                const double cs = soundSpeed_[v.phase[i]];
-                if (cs > 0) compressibleDiagonal_[i] = 1.0 / (rho_[i] * cs * cs * dt * dt);
-            }
+            compressibleDiagonal_.resize(n);
+            double* diag = compressibleDiagonal_.data();
+            const double* cs = soundSpeed_.data();
+            const double* rho = rho_.data();
+            cpu::forEachParticle(n, [&](int i) {
+                const double c = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
+                diag[i] = c > 0 ? 1.0 / (rho[i] * c * c * dt * dt) : 0.0;
+            });
             diagonal = compressibleDiagonal_.data();
         }
         ppe_.assemble(v, c, inSystem_, source_, diagonal);

@@ -88,7 +88,7 @@ private:
     PressurePoisson<D> ppe_;
     PpeResult lastPpe_;
     // per-particle work arrays of the step
-    std::vector<double> phaseRho_, rho_, mu_, n_, source_, compressibleDiagonal_;
+    std::vector<double> phaseRho_, rho_, mu_, n_, source_, compressibleDiagonal_, smoothedRho_;
     std::vector<int> neighbourCount_;
     std::vector<char> surface_, inSystem_;
     CurvatureField<D> curvature_;
