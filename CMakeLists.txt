@@ -17,7 +17,7 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML FiltersCore FiltersGeneral)
 find_package(Catch2 REQUIRED)
 
 # SuiteSparse 5.x ships no CMake config: CHOLMOD and the libraries it needs.

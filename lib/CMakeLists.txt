@@ -4,9 +4,12 @@ add_library(mmpsLib
   core/Application.cpp
   neighbours/CellGrid.cpp
   output/ParticleIO.cpp
+  postProcessing/BubbleAnalysis.cpp
+  postProcessing/FunctionObjects.cpp
   preprocessing/ParticleGenerator.cpp
   pressure/PressurePoisson.cpp
   timeStepping/SemiImplicitSolver.cpp
+  timeStepping/StabilityMonitor.cpp
 )
 target_include_directories(mmpsLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
                                    PRIVATE ${CHOLMOD_INCLUDE_DIR})

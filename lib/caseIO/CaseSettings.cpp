@@ -268,7 +268,7 @@ int readDimension(const std::string& caseDir) {
 ControlSettings readControlDict(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/controlDict");
     d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "backend", "threads",
-                 "logInterval"});
+                 "logInterval", "functions"});
     ControlSettings c;
     c.endTime = nonNegative(d, "endTime");
     c.deltaT = positive(d, "deltaT");
@@ -283,6 +283,23 @@ ControlSettings readControlDict(const std::string& caseDir) {
     c.logInterval = positiveOr(d, "logInterval", c.logInterval);
     if (c.deltaT > c.endTime && c.endTime > 0)
         d.at("deltaT").fail("deltaT is larger than endTime; expected deltaT <= endTime");
+    if (d.has("functions")) {
+        const DictEntry fns = d.at("functions");
+        if (!fns.isMap()) fns.fail("expected a map of function names to {type: bubbles, interval: ...}");
+        for (const auto& [name, e] : fns.entries()) {
+            if (!e.isMap()) e.fail("expected a dictionary {type: bubbles, interval: ...}");
+            FunctionObject f;
+            f.name = name;
+            if (!e.has("type")) e.fail("key 'type' is required: bubbles");
+            f.type = e.at("type").asChoice({"bubbles"});
+            e.allowKeys({"type", "interval", "phase", "linkDistance", "smoothingRadius"});
+            f.interval = positive(e, "interval");
+            if (e.has("phase")) f.phase = e.at("phase").asString();
+            f.linkDistance = positiveOr(e, "linkDistance", f.linkDistance);
+            f.smoothingRadius = positiveOr(e, "smoothingRadius", f.smoothingRadius);
+            c.functions.push_back(f);
+        }
+    }
     return c;
 }
 
@@ -320,6 +337,10 @@ CaseSettings readCase(const std::string& caseDir) {
                              "phase '" + name + "' is not compressible; set compressible: true for it in "
                              "constant/physicalProperties or remove this entry");
     }
+    for (const FunctionObject& f : c.control.functions)
+        if (!f.phase.empty() && c.physics.phaseIndex(f.phase) < 0)
+            throw InputError("system/controlDict", "functions." + f.name + ".phase", 0,
+                             "unknown phase '" + f.phase + "'; phases are listed in constant/physicalProperties");
     if (c.physics.phases.size() > 8)
         throw InputError("constant/physicalProperties", "phases", 0, "at most 8 phases are supported");
     return c;

@@ -8,6 +8,17 @@ namespace mmps {
 
 enum class BoundaryType { noSlip, freeSlip };
 
+// system/controlDict functions: computations run during the solve at their own interval (OpenFOAM's function
+// objects). Each writes postProcessing/<name>.csv, the same file and columns as the utility of its type.
+struct FunctionObject {
+    std::string name;             // the key under functions: also the output file name
+    std::string type;             // bubbles (the computation of mmpsBubbles)
+    double interval = 0;          // simulated time between evaluations, > 0
+    std::string phase;            // bubbles: the dispersed phase (empty: the lightest)
+    double linkDistance = 1.5;    // bubbles: linking distance / l0
+    double smoothingRadius = 3.0; // bubbles: phase-field radius / l0
+};
+
 // system/controlDict
 struct ControlSettings {
     double endTime = 0;        // required, >= 0
@@ -18,6 +29,7 @@ struct ControlSettings {
     std::string backend = "cpu"; // cpu | cuda | auto
     int threads = 0;             // 0: all cores
     double logInterval = 2.0;    // wall seconds between progress lines
+    std::vector<FunctionObject> functions;
 };
 
 // system/mpsSchemes

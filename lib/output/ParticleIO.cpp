@@ -166,6 +166,43 @@ std::vector<std::pair<std::string, double>> listTimes(const std::string& caseDir
     return times;
 }
 
+std::vector<std::pair<std::string, double>> selectTimes(const std::string& caseDir, const std::string& spec) {
+    const auto all = listTimes(caseDir);
+    if (all.empty())
+        throw InputError("case '" + caseDir + "' has no time directory with a particles.vtu; run mmpsGenerate and mmpsSolver first");
+    if (spec.empty()) return all;
+    if (spec == "latestTime") return {all.back()};
+    auto number = [&](const std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+            throw InputError("option -time: '" + text + "' is not a time; give latestTime, a list t1,t2 or a range a:b");
+        return v;
+    };
+    std::vector<std::pair<std::string, double>> chosen;
+    const auto colon = spec.find(':');
+    if (colon != std::string::npos) {
+        const std::string a = spec.substr(0, colon), b = spec.substr(colon + 1);
+        const double from = a.empty() ? -1e300 : number(a), to = b.empty() ? 1e300 : number(b);
+        for (const auto& t : all)
+            if (t.second >= from - 1e-12 && t.second <= to + 1e-12) chosen.push_back(t);
+    } else {
+        std::size_t start = 0;
+        while (start <= spec.size()) {
+            const std::size_t comma = std::min(spec.find(',', start), spec.size());
+            const double want = number(spec.substr(start, comma - start));
+            bool found = false;
+            for (const auto& t : all)
+                if (std::abs(t.second - want) <= 1e-9 * std::max(1.0, std::abs(want))) chosen.push_back(t), found = true;
+            if (!found) throw InputError("option -time: case '" + caseDir + "' has no time directory " + timeName(want));
+            start = comma + 1;
+        }
+        std::sort(chosen.begin(), chosen.end(), [](auto& x, auto& y) { return x.second < y.second; });
+    }
+    if (chosen.empty()) throw InputError("option -time: no time directory of case '" + caseDir + "' lies in " + spec);
+    return chosen;
+}
+
 void writePvd(const std::string& caseDir) {
     const std::string file = (fs::path(caseDir) / "particles.pvd").string();
     const std::string tmp = file + ".tmp";

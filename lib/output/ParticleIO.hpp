@@ -29,4 +29,8 @@ void writePvd(const std::string& caseDir);
 // The written time directories of a case, sorted by time (name, value).
 std::vector<std::pair<std::string, double>> listTimes(const std::string& caseDir);
 
+// The times a post-processing app works on, from its -time option: "" (all), "latestTime", a comma list
+// ("0,0.5,1") or a range "a:b" (either end may be left out). No match is an InputError naming the option.
+std::vector<std::pair<std::string, double>> selectTimes(const std::string& caseDir, const std::string& spec);
+
 } // namespace mmps

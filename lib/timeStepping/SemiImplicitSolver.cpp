@@ -188,17 +188,23 @@ void SemiImplicitSolver<D>::smoothDensity() {
 // C_s = sqrt(dP / (rho densityVariation)), with dP the scene's pressure scale
 // max(rho_max |g| L, (D-1) sigma_max / (0.1 L), rho_max |u0|^2), L the largest extent of the box:
 // a pressure change of dP then changes the phase's density by densityVariation.
+// The pressure scale of the scene: hydrostatic over the domain, capillary at a tenth of it, or dynamic.
+template <int D>
+double SemiImplicitSolver<D>::characteristicPressure() const {
+    double L = 0, rhoMax = 0, sigmaMax = 0, u2 = 0;
+    for (int k = 0; k < D; ++k) L = std::max(L, box_.upper[k] - box_.lower[k]);
+    for (const Phase& ph : s_.physics.phases) rhoMax = std::max(rhoMax, ph.rho);
+    for (const SurfaceTensionPair& st : s_.physics.surfaceTension) sigmaMax = std::max(sigmaMax, st.sigma);
+    for (std::size_t i = 0; i < ps_.size(); ++i) u2 = std::max(u2, norm2(ps_.velocity[i]));
+    return std::max({rhoMax * std::sqrt(norm2(gravity_)) * L, (D - 1) * sigmaMax / (0.1 * L), rhoMax * u2});
+}
+
 template <int D>
 void SemiImplicitSolver<D>::chooseSoundSpeeds() {
     const auto& phases = s_.physics.phases;
     soundSpeed_.assign(phases.size(), 0.0);
     if (!models_.compressible) return;
-    double L = 0, rhoMax = 0, sigmaMax = 0, u2 = 0;
-    for (int k = 0; k < D; ++k) L = std::max(L, box_.upper[k] - box_.lower[k]);
-    for (const Phase& ph : phases) rhoMax = std::max(rhoMax, ph.rho);
-    for (const SurfaceTensionPair& st : s_.physics.surfaceTension) sigmaMax = std::max(sigmaMax, st.sigma);
-    for (std::size_t i = 0; i < ps_.size(); ++i) u2 = std::max(u2, norm2(ps_.velocity[i]));
-    const double dP = std::max({rhoMax * std::sqrt(norm2(gravity_)) * L, (D - 1) * sigmaMax / (0.1 * L), rhoMax * u2});
+    const double dP = characteristicPressure();
     for (std::size_t k = 0; k < phases.size(); ++k) {
         if (!phases[k].compressible) continue;
         double cs = dP > 0 ? std::sqrt(dP / (phases[k].rho * s_.schemes.densityVariation)) : 0;
@@ -417,6 +423,50 @@ void SemiImplicitSolver<D>::write() const {
     writePvd(s_.caseDir);
 }
 
+// The step's stability record (StabilityMonitor): distances and stranded particles over the neighbours within
+// the gradient radius, phase volumes from the number density n* of the step.
+template <int D>
+void SemiImplicitSolver<D>::monitorStability(double dt) {
+    ScopedTimer t(timers_.output);
+    buildGrid("after the step");
+    const int n = int(ps_.size());
+    const ParticleView<D> v = view(ps_.velocity);
+    const double re = c_.reG;
+    double minDistance = 1e300, u2 = 0;
+    int stranded = 0;
+#pragma omp parallel for schedule(static) reduction(min : minDistance) reduction(max : u2) reduction(+ : stranded)
+    for (int i = 0; i < n; ++i) {
+        if (v.kind[i] != fluidKind) continue;
+        u2 = std::max(u2, norm2(ps_.velocity[i]));
+        int same = 0, other = 0;
+        v.grid.forEachNear(v.position, v.position[i], re, [&](int j, const Vec<D>&, double r) {
+            if (j == i) return;
+            minDistance = std::min(minDistance, r);
+            if (v.kind[j] == fluidKind) (v.phase[j] == v.phase[i] ? same : other)++;
+        });
+        stranded += (same == 0 && other > 0);
+    }
+    StabilityRecord r;
+    r.time = time_, r.dt = dt, r.step = steps_;
+    r.ppeIterations = lastPpe_.iterations, r.ppeResidual = lastPpe_.residual, r.ppeConverged = lastPpe_.converged;
+    r.maxSpeed = std::sqrt(u2);
+    r.minDistance = minDistance < 1e300 ? minDistance / c_.l0 : 0.0;
+    r.stranded = stranded;
+    r.phaseVolume.assign(s_.physics.phases.size(), 0.0);
+    const double cell = std::pow(c_.l0, D);
+    for (int i = 0; i < n && i < int(n_.size()); ++i)
+        if (ps_.kind[i] == fluidKind && n_[i] > 0) r.phaseVolume[ps_.phase[i]] += cell * c_.n0G / n_[i];
+    monitor_->record(r);
+}
+
+// Function objects whose time has come (the start time included); their cost counts as output.
+template <int D>
+void SemiImplicitSolver<D>::executeFunctions(bool writeTime) {
+    ScopedTimer t(timers_.output);
+    for (auto& f : functions_)
+        if (time_ >= f.nextTime() - 1e-9 * s_.control.writeInterval) f.execute(ps_, time_, writeTime);
+}
+
 template <int D>
 void SemiImplicitSolver<D>::run() {
     const ControlSettings& ctl = s_.control;
@@ -426,7 +476,18 @@ void SemiImplicitSolver<D>::run() {
     const double eps = 1e-9 * ctl.writeInterval;
     double nextWrite = (std::floor(time_ / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval;
     double lastWritten = time_;
+    for (const FunctionObject& f : ctl.functions) functions_.emplace_back(f, s_, time_);
+    {
+        std::vector<std::string> names;
+        for (const Phase& ph : s_.physics.phases) names.push_back(ph.name);
+        double rhoMax = 0;
+        for (const Phase& ph : s_.physics.phases) rhoMax = std::max(rhoMax, ph.rho);
+        // The physical speed bound: what the characteristic pressure can accelerate the heaviest phase to.
+        const double bound = rhoMax > 0 ? std::sqrt(2.0 * characteristicPressure() / rhoMax) : 0.0;
+        monitor_ = std::make_unique<StabilityMonitor>(s_.caseDir, names, bound, time_);
+    }
     try {
+        executeFunctions(true);
         while (time_ < ctl.endTime - eps) {
             double dt = stableTimeStep();
             // Land exactly on write times and endTime, without leaving a sliver step behind.
@@ -436,11 +497,14 @@ void SemiImplicitSolver<D>::run() {
             else if (remaining < 2 * dt) dt = 0.5 * remaining;
             advance(dt);
             if (std::abs(time_ - target) < eps) time_ = target;
-            if (std::abs(time_ - nextWrite) < eps) {
+            monitorStability(dt);
+            const bool writeTime = std::abs(time_ - nextWrite) < eps;
+            if (writeTime) {
                 write();
                 lastWritten = time_;
                 nextWrite += ctl.writeInterval;
             }
+            executeFunctions(writeTime);
             const auto now = Clock::now();
             if (seconds(lastLog, now) >= ctl.logInterval) {
                 const double rate = double(steps_ - lastLogSteps) / seconds(lastLog, now);
@@ -479,6 +543,7 @@ void SemiImplicitSolver<D>::run() {
                   100 * share(timers_.forces), 100 * share(timers_.ppeAssembly), 100 * share(timers_.ppeSolve),
                   100 * share(timers_.output));
     log::info(buf);
+    for (const std::string& line : monitor_->summary()) log::info(line);
     const fs::path pp = fs::path(s_.caseDir) / "postProcessing";
     fs::create_directories(pp);
     std::ofstream csv(pp / "solverPerformance.csv");

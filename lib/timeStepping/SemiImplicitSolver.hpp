@@ -9,7 +9,9 @@
 #include "operators/ParticleView.hpp"
 #include "particles/ParticleSet.hpp"
 #include "preprocessing/ParticleGenerator.hpp"
+#include "postProcessing/FunctionObjects.hpp"
 #include "pressure/PressurePoisson.hpp"
+#include "timeStepping/StabilityMonitor.hpp"
 
 #include <memory>
 #include <string>
@@ -68,6 +70,9 @@ private:
     void buildGrid(const char* stage);
     void checkState() const;
     void write() const;
+    void executeFunctions(bool writeTime);
+    void monitorStability(double dt);
+    double characteristicPressure() const;
     std::string particleDescription(int i) const;
 
     CaseSettings s_;
@@ -93,6 +98,8 @@ private:
     std::vector<char> surface_, inSystem_;
     CurvatureField<D> curvature_;
     std::vector<Vec<D>> uStar_, uNew_;
+    std::vector<BubblesFunction<D>> functions_;
+    std::unique_ptr<StabilityMonitor> monitor_;
     double time_ = 0;
     long steps_ = 0;
     mutable StepTimers timers_;

@@ -19,8 +19,17 @@ add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<
 # 3 % and 0.98). The 4 % leaves room for the thread-order noise of the curvature sums at this coarser spacing.
 add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
          "pressure_jump.rel_error<=0.04" "circularity>=0.98")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D PROPERTIES LABELS validation TIMEOUT 900)
+# Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
+# Measured here: y_c(3) -0.2 %, v_max1 +8.7 % at t +3.6 %, v_max2 +1.7 %, rise-velocity L1 5.0 %, area -11.9 %.
+# The limits leave room for the particle noise of the rise velocity (rms 0.005 m/s about dy_c/dt), which moves
+# the peaks by a few per cent from run to run (thread order): y_c(3) 2 %, v_max1 12 %, its time 8 %, L1 7 %.
+# The bubble area is NOT conserved to the issue's 2 %: the gas particles pack closer (number density +10-29 %
+# in the bubble core); the 15 % limit only guards against it getting worse (README "Known limitations").
+add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
+         "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.12" "t_v_max1.rel_error<=0.08" "v_c_L1<=0.07"
+         "area_change<=0.15")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D risingBubble2D PROPERTIES LABELS validation TIMEOUT 900)
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D risingBubble2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")

@@ -1,0 +1,274 @@
+#include "postProcessing/BubbleAnalysis.hpp"
+
+#include "neighbours/CellGrid.hpp"
+
+#include <vtkAppendPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkContourFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkMassProperties.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkStripper.h>
+#include <vtkTriangleFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mmps {
+namespace {
+
+int findRoot(std::vector<int>& parent, int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+}
+
+// Closed or open polylines of a 2D contour: enclosed area (holes subtracted) and length.
+struct Loop {
+    std::vector<std::array<double, 2>> points;
+    double signedArea = 0;
+    bool closed = false;
+};
+
+bool insideLoop(const Loop& loop, double x, double y) {
+    bool in = false;
+    const auto& p = loop.points;
+    for (std::size_t a = 0, b = p.size() - 1; a < p.size(); b = a++) {
+        if ((p[a][1] > y) != (p[b][1] > y) && x < (p[b][0] - p[a][0]) * (y - p[a][1]) / (p[b][1] - p[a][1]) + p[a][0])
+            in = !in;
+    }
+    return in;
+}
+
+void measureContour2D(vtkPolyData* lines, double h, double& area, double& perimeter) {
+    vtkNew<vtkStripper> stripper;
+    stripper->SetInputData(lines);
+    stripper->JoinContiguousSegmentsOn();
+    stripper->Update();
+    vtkPolyData* strips = stripper->GetOutput();
+    std::vector<Loop> loops;
+    perimeter = 0;
+    vtkCellArray* cells = strips->GetLines();
+    vtkNew<vtkIdList> ids;
+    for (cells->InitTraversal(); cells->GetNextCell(ids);) {
+        Loop loop;
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+            double x[3];
+            strips->GetPoint(ids->GetId(k), x);
+            loop.points.push_back({x[0], x[1]});
+        }
+        if (loop.points.size() < 2) continue;
+        for (std::size_t k = 1; k < loop.points.size(); ++k)
+            perimeter += std::hypot(loop.points[k][0] - loop.points[k - 1][0], loop.points[k][1] - loop.points[k - 1][1]);
+        const auto& first = loop.points.front();
+        const auto& last = loop.points.back();
+        const double gap = std::hypot(first[0] - last[0], first[1] - last[1]);
+        loop.closed = gap < 2.0 * h;
+        if (loop.closed) perimeter += gap;
+        for (std::size_t a = 0, b = loop.points.size() - 1; a < loop.points.size(); b = a++)
+            loop.signedArea += 0.5 * (loop.points[b][0] * loop.points[a][1] - loop.points[a][0] * loop.points[b][1]);
+        loops.push_back(std::move(loop));
+    }
+    // A loop inside an odd number of others is a hole (liquid enclosed by the bubble).
+    area = 0;
+    for (std::size_t a = 0; a < loops.size(); ++a) {
+        if (!loops[a].closed) continue;
+        int depth = 0;
+        for (std::size_t b = 0; b < loops.size(); ++b)
+            if (b != a && loops[b].closed && insideLoop(loops[b], loops[a].points[0][0], loops[a].points[0][1])) ++depth;
+        area += (depth % 2 ? -1.0 : 1.0) * std::abs(loops[a].signedArea);
+    }
+}
+
+} // namespace
+
+template <int D>
+std::vector<Bubble<D>> findBubbles(const ParticleSet<D>& ps, double l0, const Vec<D>& up, const BubbleSettings& s) {
+    const int n = int(ps.size());
+    std::vector<int> fluid;
+    for (int i = 0; i < n; ++i)
+        if (ps.kind[i] == fluidKind) fluid.push_back(i);
+    if (fluid.empty()) return {};
+    Vec<D> lo = ps.position[fluid[0]], hi = lo;
+    for (int i : fluid)
+        for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], ps.position[i][k]), hi[k] = std::max(hi[k], ps.position[i][k]);
+    const double link = s.linkDistance * l0, rs = s.smoothingRadius * l0, h = s.gridSpacing * l0;
+    const double margin = rs + 2 * h;
+    // The search grid covers every particle (walls included) and the contouring margin around the fluid.
+    Vec<D> gridLo = lo, gridHi = hi;
+    for (int k = 0; k < D; ++k) gridLo[k] -= margin, gridHi[k] += margin;
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < D; ++k)
+            gridLo[k] = std::min(gridLo[k], ps.position[i][k]), gridHi[k] = std::max(gridHi[k], ps.position[i][k]);
+
+    // Connected sets of dispersed particles (union-find over pairs closer than the link distance).
+    CellGrid<D> grid(gridLo, gridHi, std::max(link, rs));
+    grid.build(ps.position);
+    const CellGridView<D> view = grid.view();
+    std::vector<int> parent(n);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto dispersed = [&](int i) { return ps.kind[i] == fluidKind && ps.phase[i] == s.phase; };
+    for (int i : fluid) {
+        if (!dispersed(i)) continue;
+        view.forEachNear(ps.position.data(), ps.position[i], link, [&](int j, const Vec<D>&, double) {
+            if (j != i && dispersed(j)) parent[findRoot(parent, i)] = findRoot(parent, j);
+        });
+    }
+    std::vector<int> clusterOf(n, -1), rootCluster(n, -1);
+    std::vector<std::vector<int>> members;
+    for (int i : fluid) {
+        if (!dispersed(i)) continue;
+        const int r = findRoot(parent, i);
+        if (rootCluster[r] < 0) rootCluster[r] = int(members.size()), members.emplace_back();
+        clusterOf[i] = rootCluster[r];
+        members[rootCluster[r]].push_back(i);
+    }
+
+    std::vector<Bubble<D>> bubbles;
+    for (std::size_t c = 0; c < members.size(); ++c) {
+        Bubble<D> b;
+        b.particles = int(members[c].size());
+        Vec<D> bLo = ps.position[members[c][0]], bHi = bLo;
+        for (int i : members[c]) {
+            b.centroid += ps.position[i], b.velocity += ps.velocity[i];
+            b.ids.push_back(ps.id[i]);
+            for (int k = 0; k < D; ++k) bLo[k] = std::min(bLo[k], ps.position[i][k]), bHi[k] = std::max(bHi[k], ps.position[i][k]);
+        }
+        b.centroid = b.centroid * (1.0 / b.particles), b.velocity = b.velocity * (1.0 / b.particles);
+        std::sort(b.ids.begin(), b.ids.end());
+
+        // The smoothed indicator on a grid around the bubble, then its 0.5 iso-contour.
+        int dims[3] = {1, 1, 1};
+        double origin[3] = {0, 0, 0};
+        for (int k = 0; k < D; ++k) {
+            origin[k] = bLo[k] - margin;
+            dims[k] = int(std::ceil((bHi[k] - bLo[k] + 2 * margin) / h)) + 1;
+        }
+        vtkNew<vtkImageData> image;
+        image->SetDimensions(dims);
+        image->SetOrigin(origin);
+        image->SetSpacing(h, h, h);
+        vtkNew<vtkDoubleArray> phi;
+        phi->SetName("phi");
+        phi->SetNumberOfTuples(vtkIdType(dims[0]) * dims[1] * dims[2]);
+        const int cluster = int(c);
+#pragma omp parallel for schedule(static) collapse(2)
+        for (int kz = 0; kz < dims[2]; ++kz)
+            for (int ky = 0; ky < dims[1]; ++ky)
+                for (int kx = 0; kx < dims[0]; ++kx) {
+                    const int kk[3] = {kx, ky, kz};
+                    Vec<D> x;
+                    for (int k = 0; k < D; ++k) x[k] = origin[k] + kk[k] * h;
+                    double num = 0, den = 0;
+                    view.forEachNear(ps.position.data(), x, rs, [&](int j, const Vec<D>&, double r) {
+                        if (ps.kind[j] != fluidKind) return;
+                        const double w = std::exp(-9.0 * r * r / (rs * rs));
+                        den += w;
+                        if (clusterOf[j] == cluster) num += w;
+                    });
+                    phi->SetValue((vtkIdType(kz) * dims[1] + ky) * dims[0] + kx, den > 0 ? num / den : 0.0);
+                }
+        image->GetPointData()->SetScalars(phi);
+        vtkNew<vtkContourFilter> contour;
+        contour->SetInputData(image);
+        contour->SetValue(0, 0.5);
+        contour->Update();
+        b.interface = vtkSmartPointer<vtkPolyData>::New();
+        if constexpr (D == 2) {
+            b.interface->DeepCopy(contour->GetOutput());
+            measureContour2D(b.interface, h, b.volume, b.surface);
+            b.circularity = b.surface > 0 ? 2.0 * std::sqrt(M_PI * b.volume) / b.surface : 0.0;
+        } else {
+            vtkNew<vtkTriangleFilter> triangles;
+            triangles->SetInputConnection(contour->GetOutputPort());
+            triangles->Update();
+            b.interface->DeepCopy(triangles->GetOutput());
+            vtkNew<vtkMassProperties> mass;
+            mass->SetInputData(b.interface);
+            mass->Update();
+            b.volume = b.interface->GetNumberOfCells() > 0 ? mass->GetVolume() : 0.0;
+            b.surface = b.interface->GetNumberOfCells() > 0 ? mass->GetSurfaceArea() : 0.0;
+            b.circularity = b.surface > 0 ? std::cbrt(M_PI) * std::pow(6.0 * b.volume, 2.0 / 3.0) / b.surface : 0.0;
+        }
+        b.lower = 1e300, b.upper = -1e300;
+        for (vtkIdType k = 0; k < b.interface->GetNumberOfPoints(); ++k) {
+            double x[3];
+            b.interface->GetPoint(k, x);
+            double along = 0;
+            for (int m = 0; m < D; ++m) along += x[m] * up[m];
+            b.lower = std::min(b.lower, along), b.upper = std::max(b.upper, along);
+        }
+        if (b.interface->GetNumberOfPoints() == 0) {  // too small to contour: the particles' own extent
+            b.lower = b.upper = dot(b.centroid, up);
+        }
+        bubbles.push_back(std::move(b));
+    }
+    std::stable_sort(bubbles.begin(), bubbles.end(),
+                     [](const Bubble<D>& a, const Bubble<D>& b) { return a.particles > b.particles; });
+    return bubbles;
+}
+
+template <int D>
+void BubbleTracker<D>::assign(std::vector<Bubble<D>>& bubbles) {
+    // Overlap (shared particle ids) of every (new, earlier) pair; greedy by overlap size.
+    struct Pair { std::size_t overlap; int now, before; };
+    std::vector<Pair> pairs;
+    for (std::size_t a = 0; a < bubbles.size(); ++a)
+        for (std::size_t b = 0; b < previousIds_.size(); ++b) {
+            const auto& x = bubbles[a].ids;
+            const auto& y = previousIds_[b];
+            std::size_t shared = 0;
+            for (std::size_t p = 0, q = 0; p < x.size() && q < y.size();) {
+                if (x[p] < y[q]) ++p;
+                else if (y[q] < x[p]) ++q;
+                else ++shared, ++p, ++q;
+            }
+            if (shared > 0) pairs.push_back({shared, int(a), int(b)});
+        }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.overlap > b.overlap; });
+    for (auto& b : bubbles) b.label = -1;
+    std::vector<char> taken(previousIds_.size(), 0);
+    for (const Pair& p : pairs)
+        if (bubbles[p.now].label < 0 && !taken[p.before]) bubbles[p.now].label = previousLabels_[p.before], taken[p.before] = 1;
+    for (auto& b : bubbles)  // bubbles are sorted by size: new ids follow size
+        if (b.label < 0) b.label = nextLabel_++;
+    std::stable_sort(bubbles.begin(), bubbles.end(), [](const Bubble<D>& a, const Bubble<D>& b) { return a.label < b.label; });
+    previousIds_.clear(), previousLabels_.clear();
+    for (const auto& b : bubbles) previousIds_.push_back(b.ids), previousLabels_.push_back(b.label);
+}
+
+template <int D>
+vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<D>>& bubbles) {
+    vtkNew<vtkAppendPolyData> append;
+    int inputs = 0;
+    for (const auto& b : bubbles) {
+        if (!b.interface || b.interface->GetNumberOfCells() == 0) continue;
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(b.interface);
+        vtkNew<vtkIntArray> label;
+        label->SetName("bubble");
+        label->SetNumberOfTuples(copy->GetNumberOfCells());
+        label->FillValue(b.label);
+        copy->GetCellData()->AddArray(label);
+        append->AddInputData(copy);
+        ++inputs;
+    }
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    if (inputs == 0) return out;
+    append->Update();
+    out->DeepCopy(append->GetOutput());
+    return out;
+}
+
+template std::vector<Bubble<2>> findBubbles(const ParticleSet<2>&, double, const Vec<2>&, const BubbleSettings&);
+template std::vector<Bubble<3>> findBubbles(const ParticleSet<3>&, double, const Vec<3>&, const BubbleSettings&);
+template class BubbleTracker<2>;
+template class BubbleTracker<3>;
+template vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<2>>&);
+template vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<3>>&);
+
+} // namespace mmps

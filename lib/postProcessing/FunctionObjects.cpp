@@ -1,0 +1,111 @@
+#include "postProcessing/FunctionObjects.hpp"
+
+#include "core/Error.hpp"
+#include "output/ParticleIO.hpp"
+
+#include <vtkNew.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mmps {
+namespace fs = std::filesystem;
+
+const char* bubblesCsvHeader() { return "time,bubble,volume,x,y,z,u,v,w,ymin,ymax,circularity,surface,particles"; }
+
+template <int D>
+std::string bubblesCsvRows(double t, const std::vector<Bubble<D>>& bubbles) {
+    std::ostringstream out;
+    out.precision(10);
+    for (const auto& b : bubbles) {
+        out << t << ',' << b.label << ',' << b.volume;
+        for (int k = 0; k < 3; ++k) out << ',' << (k < D ? b.centroid[k] : 0.0);
+        for (int k = 0; k < 3; ++k) out << ',' << (k < D ? b.velocity[k] : 0.0);
+        out << ',' << b.lower << ',' << b.upper << ',' << b.circularity << ',' << b.surface << ',' << b.particles << '\n';
+    }
+    return out.str();
+}
+
+int dispersedPhase(const PhysicalProperties& phys, const std::string& name, const std::string& where) {
+    if (!name.empty()) {
+        const int k = phys.phaseIndex(name);
+        if (k >= 0) return k;
+        std::string known;
+        for (const auto& p : phys.phases) known += (known.empty() ? "" : ", ") + p.name;
+        throw InputError(where + ": constant/physicalProperties has no phase '" + name + "' (phases: " + known + ")");
+    }
+    int lightest = 0;
+    for (std::size_t k = 1; k < phys.phases.size(); ++k)
+        if (phys.phases[k].rho < phys.phases[lightest].rho) lightest = int(k);
+    return lightest;
+}
+
+template <int D>
+Vec<D> upwardDirection(const PhysicalProperties& phys) {
+    Vec<D> up = Vec<D>::zero();
+    double g = 0;
+    for (int k = 0; k < D; ++k) g += phys.gravity[k] * phys.gravity[k];
+    g = std::sqrt(g);
+    if (g > 0)
+        for (int k = 0; k < D; ++k) up[k] = -phys.gravity[k] / g;
+    else
+        up[1] = 1.0;
+    return up;
+}
+
+template <int D>
+BubblesFunction<D>::BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime)
+    : f_(f), caseDir_(s.caseDir), l0_(s.generate.spacing), up_(upwardDirection<D>(s.physics)) {
+    settings_.phase = dispersedPhase(s.physics, f.phase, "system/controlDict: functions." + f.name + ".phase");
+    settings_.linkDistance = f.linkDistance;
+    settings_.smoothingRadius = f.smoothingRadius;
+    // A restart keeps the rows before its start time and continues the file.
+    const fs::path file = fs::path(caseDir_) / "postProcessing" / (f.name + ".csv");
+    fs::create_directories(file.parent_path());
+    std::string kept;
+    if (startTime > 0 && fs::exists(file)) {
+        std::ifstream in(file);
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+            if (std::strtod(line.c_str(), nullptr) < startTime - 1e-12) kept += line + '\n';
+    }
+    std::ofstream out(file, std::ios::trunc);
+    out << bubblesCsvHeader() << '\n' << kept;
+    if (!out) throw SolverError("cannot write " + file.string());
+    next_ = startTime;
+}
+
+template <int D>
+void BubblesFunction<D>::execute(const ParticleSet<D>& ps, double time, bool writeInterface) {
+    auto bubbles = findBubbles<D>(ps, l0_, up_, settings_);
+    tracker_.assign(bubbles);
+    const fs::path file = fs::path(caseDir_) / "postProcessing" / (f_.name + ".csv");
+    std::ofstream out(file, std::ios::app);
+    out << bubblesCsvRows<D>(time, bubbles);
+    if (!out) throw SolverError("cannot write " + file.string());
+    if (writeInterface) {
+        const fs::path dir = fs::path(caseDir_) / "postProcessing" / f_.name / timeName(time);
+        fs::create_directories(dir);
+        vtkNew<vtkXMLPolyDataWriter> writer;
+        writer->SetFileName((dir / "interface.vtp").string().c_str());
+        writer->SetInputData(mergedInterfaces(bubbles));
+        writer->SetDataModeToBinary();
+        if (!writer->Write()) throw SolverError("cannot write " + (dir / "interface.vtp").string());
+    }
+    // The next evaluation: the first multiple of the interval after this time.
+    next_ = (std::floor(time / f_.interval + 1e-6) + 1) * f_.interval;
+}
+
+template class BubblesFunction<2>;
+template class BubblesFunction<3>;
+template std::string bubblesCsvRows(double, const std::vector<Bubble<2>>&);
+template std::string bubblesCsvRows(double, const std::vector<Bubble<3>>&);
+template Vec<2> upwardDirection<2>(const PhysicalProperties&);
+template Vec<3> upwardDirection<3>(const PhysicalProperties&);
+
+} // namespace mmps

@@ -1,0 +1,44 @@
+// In-run function objects (system/controlDict functions): the computations of the post-processing utilities,
+// run during the solve at their own interval and written to the same files with the same columns.
+#pragma once
+#include "caseIO/CaseSettings.hpp"
+#include "particles/ParticleSet.hpp"
+#include "postProcessing/BubbleAnalysis.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+// postProcessing/<name>.csv with the columns of mmpsBubbles, and postProcessing/<name>/<time>/interface.vtp at
+// the times the solver also writes particles.
+template <int D>
+class BubblesFunction {
+public:
+    BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime);
+    double nextTime() const { return next_; }
+    void execute(const ParticleSet<D>& ps, double time, bool writeInterface);
+
+private:
+    FunctionObject f_;
+    std::string caseDir_;
+    BubbleSettings settings_;
+    double l0_;
+    Vec<D> up_;
+    BubbleTracker<D> tracker_;
+    double next_;
+};
+
+// The bubbles.csv header, shared by the utility and the function object.
+const char* bubblesCsvHeader();
+// One CSV row per bubble at time t, in that header's columns.
+template <int D>
+std::string bubblesCsvRows(double t, const std::vector<Bubble<D>>& bubbles);
+// The dispersed phase: the one named, or the lightest. An unknown name is an InputError naming `where`.
+int dispersedPhase(const PhysicalProperties& phys, const std::string& name, const std::string& where);
+// The unit vector against gravity (y when there is no gravity).
+template <int D>
+Vec<D> upwardDirection(const PhysicalProperties& phys);
+
+} // namespace mmps

@@ -1,0 +1,81 @@
+#include "timeStepping/StabilityMonitor.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace mmps {
+namespace fs = std::filesystem;
+
+StabilityMonitor::StabilityMonitor(const std::string& caseDir, const std::vector<std::string>& phaseNames,
+                                   double speedBound, double startTime)
+    : phases_(phaseNames), speedBound_(speedBound) {
+    const fs::path file = fs::path(caseDir) / "postProcessing" / "stability.csv";
+    file_ = file.string();
+    fs::create_directories(file.parent_path());
+    std::string kept;
+    if (startTime > 0 && fs::exists(file)) {
+        std::ifstream in(file);
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+            if (std::strtod(line.c_str(), nullptr) < startTime - 1e-12) kept += line + '\n';
+    }
+    out_.open(file, std::ios::trunc);
+    out_ << "time,step,dt,ppe_iterations,ppe_residual,ppe_converged,max_speed,speed_bound,min_distance_l0,stranded";
+    for (const auto& p : phases_) out_ << ",volume_" << p << ",volume_change_" << p;
+    out_ << '\n' << kept;
+    out_.precision(8);
+    if (!out_) throw SolverError("cannot write " + file_);
+}
+
+void StabilityMonitor::record(const StabilityRecord& r) {
+    if (initialVolume_.empty()) initialVolume_ = r.phaseVolume, worstVolumeChange_.assign(r.phaseVolume.size(), 0.0);
+    out_ << r.time << ',' << r.step << ',' << r.dt << ',' << r.ppeIterations << ',' << r.ppeResidual << ','
+         << int(r.ppeConverged) << ',' << r.maxSpeed << ',' << speedBound_ << ',' << r.minDistance << ',' << r.stranded;
+    for (std::size_t k = 0; k < r.phaseVolume.size(); ++k) {
+        const double change = initialVolume_[k] > 0 ? r.phaseVolume[k] / initialVolume_[k] - 1 : 0.0;
+        out_ << ',' << r.phaseVolume[k] << ',' << change;
+        if (std::abs(change) > std::abs(worstVolumeChange_[k])) worstVolumeChange_[k] = change;
+    }
+    out_ << '\n';
+    if (++records_ % 200 == 0) out_.flush();
+    if (!out_) throw SolverError("cannot write " + file_);
+    ppeFailures_ += !r.ppeConverged;
+    maxSpeed_ = std::max(maxSpeed_, r.maxSpeed);
+    minDistance_ = std::min(minDistance_, r.minDistance);
+    maxStranded_ = std::max(maxStranded_, r.stranded);
+    if (speedBound_ > 0 && r.maxSpeed > speedBound_) {
+        ++overSpeed_;
+        if (!warnedSpeed_)
+            log::warning("t = " + std::to_string(r.time) + ": largest speed " + std::to_string(r.maxSpeed) +
+                         " m/s exceeds the physical bound " + std::to_string(speedBound_) +
+                         " m/s (free fall over the domain, or the capillary pressure); see postProcessing/stability.csv");
+        warnedSpeed_ = true;
+    }
+}
+
+std::vector<std::string> StabilityMonitor::summary() const {
+    std::vector<std::string> lines;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "  stability: %ld steps, PPE not converged in %ld; largest speed %.4g m/s (bound %.4g, exceeded in %ld steps)",
+                  records_, ppeFailures_, maxSpeed_, speedBound_, overSpeed_);
+    lines.emplace_back(buf);
+    std::snprintf(buf, sizeof buf, "             smallest particle distance %.3g l0; at most %d stranded particles in one step", minDistance_,
+                  maxStranded_);
+    lines.emplace_back(buf);
+    std::string v = "             largest volume change:";
+    for (std::size_t k = 0; k < worstVolumeChange_.size(); ++k) {
+        std::snprintf(buf, sizeof buf, " %s %+.2f%%", phases_[k].c_str(), 100 * worstVolumeChange_[k]);
+        v += buf;
+    }
+    lines.push_back(v + " (postProcessing/stability.csv)");
+    return lines;
+}
+
+} // namespace mmps

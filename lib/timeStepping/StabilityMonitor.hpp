@@ -1,0 +1,47 @@
+// What the solver watches every step on stiff cases, written to postProcessing/stability.csv and summarised in
+// the log: PPE convergence, the largest speed against a physical bound, the smallest particle distance, each
+// phase's volume, and dispersed particles stranded alone inside another phase (penetration).
+// NaN/Inf and particles leaving the domain end the run (SemiImplicitSolver::checkState, buildGrid), with the
+// failing state written beside the last good time.
+#pragma once
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+struct StabilityRecord {
+    double time = 0, dt = 0;
+    long step = 0;
+    int ppeIterations = 0;
+    double ppeResidual = 0;
+    bool ppeConverged = true;
+    double maxSpeed = 0;
+    double minDistance = 0;          // / l0, between any fluid particle and any other particle
+    int stranded = 0;                // fluid particles with no same-phase neighbour but other-phase ones
+    std::vector<double> phaseVolume; // sum over the phase of l0^D n0 / n_i
+};
+
+class StabilityMonitor {
+public:
+    // Opens postProcessing/stability.csv (a restart keeps the rows before startTime).
+    StabilityMonitor(const std::string& caseDir, const std::vector<std::string>& phaseNames, double speedBound,
+                     double startTime);
+    void record(const StabilityRecord& r);
+    // Log lines: PPE failures, worst speed ratio, smallest distance, largest volume change per phase, stranded.
+    std::vector<std::string> summary() const;
+    double speedBound() const { return speedBound_; }
+
+private:
+    std::string file_;
+    std::ofstream out_;
+    std::vector<std::string> phases_;
+    double speedBound_;
+    std::vector<double> initialVolume_, worstVolumeChange_;
+    long records_ = 0, ppeFailures_ = 0, overSpeed_ = 0;
+    double maxSpeed_ = 0, minDistance_ = 1e300;
+    int maxStranded_ = 0;
+    bool warnedSpeed_ = false;
+};
+
+} // namespace mmps

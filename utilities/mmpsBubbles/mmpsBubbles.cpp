@@ -1,0 +1,86 @@
+// mmpsBubbles: finds the bubbles of the dispersed phase at each written time and measures them.
+// Writes postProcessing/bubbles.csv (time,bubble,volume,x,y,z,u,v,w,ymin,ymax,circularity,surface,particles)
+// and the interface of every bubble as postProcessing/bubbles/<time>/interface.vtp.
+#include "caseIO/CaseSettings.hpp"
+#include "core/Application.hpp"
+#include "core/Error.hpp"
+#include "output/ParticleIO.hpp"
+#include "postProcessing/FunctionObjects.hpp"
+
+#include <vtkNew.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace mmps;
+namespace fs = std::filesystem;
+
+namespace {
+
+double positiveOption(const Arguments& args, const std::string& flag, double def) {
+    if (!args.has(flag)) return def;
+    char* end = nullptr;
+    const std::string text = args.get(flag);
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v > 0)) throw InputError("option " + flag + ": '" + text + "' is not a positive number");
+    return v;
+}
+
+template <int D>
+int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, double l0) {
+    BubbleSettings s;
+    s.phase = dispersedPhase(phys, args.get("-phase"), "option -phase");
+    s.linkDistance = positiveOption(args, "-linkDistance", s.linkDistance);
+    s.smoothingRadius = positiveOption(args, "-smoothingRadius", s.smoothingRadius);
+    const Vec<D> up = upwardDirection<D>(phys);
+    std::printf("  phase    %s (index %d), link distance %g l0, phase-field radius %g l0, l0 = %g\n",
+                phys.phases[s.phase].name.c_str(), s.phase, s.linkDistance, s.smoothingRadius, l0);
+    const auto times = selectTimes(caseDir, args.get("-time"));
+    const fs::path pp = fs::path(caseDir) / "postProcessing";
+    fs::create_directories(pp);
+    const std::string csvName = (pp / "bubbles.csv").string();
+    std::ofstream csv(csvName + ".tmp");
+    csv << bubblesCsvHeader() << '\n';
+    BubbleTracker<D> tracker;
+    for (const auto& [name, t] : times) {
+        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        auto bubbles = findBubbles<D>(ps, l0, up, s);
+        tracker.assign(bubbles);
+        csv << bubblesCsvRows<D>(t, bubbles);
+        const fs::path dir = pp / "bubbles" / name;
+        fs::create_directories(dir);
+        vtkNew<vtkXMLPolyDataWriter> writer;
+        writer->SetFileName((dir / "interface.vtp").string().c_str());
+        writer->SetInputData(mergedInterfaces(bubbles));
+        writer->SetDataModeToBinary();
+        if (!writer->Write()) throw SolverError("cannot write " + (dir / "interface.vtp").string());
+        if (bubbles.empty()) std::printf("  t = %-10s no bubble\n", name.c_str());
+        else
+            std::printf("  t = %-10s %zu bubble%s; bubble %d: volume %.6g, centroid height %.6g, circularity %.4f\n",
+                        name.c_str(), bubbles.size(), bubbles.size() > 1 ? "s" : "", bubbles[0].label, bubbles[0].volume,
+                        dot(bubbles[0].centroid, up), bubbles[0].circularity);
+    }
+    csv.close();
+    if (!csv) throw SolverError("cannot write " + csvName);
+    fs::rename(csvName + ".tmp", csvName);
+    std::printf("  wrote %s (%zu times) and postProcessing/bubbles/<time>/interface.vtp\n", csvName.c_str(), times.size());
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    return runApplication("mmpsBubbles", [&] {
+        const std::string usage = "[-case DIR] [-time latestTime|t1,t2|a:b] [-phase NAME] [-linkDistance L/l0] [-smoothingRadius R/l0]";
+        Arguments args(argc, argv, {"-case", "-time", "-phase", "-linkDistance", "-smoothingRadius"}, {}, usage);
+        const std::string caseDir = args.caseDir();
+        printHeader("mmpsBubbles", caseDir);
+        const int dim = readDimension(caseDir);
+        const PhysicalProperties phys = readPhysicalProperties(caseDir, dim);
+        const GenerateSettings gen = readGenerateDict(caseDir, &phys);
+        return dim == 2 ? run<2>(caseDir, args, phys, gen.spacing) : run<3>(caseDir, args, phys, gen.spacing);
+    });
+}

@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Co-axial coalescence of two bubbles (paper section 3.4): rise velocities and bubble count from bubbles.csv.
+
+Bubbles smaller than 5 % of the initial lower bubble (satellites, stray particles) are not counted. Coalescence
+is the first time the two initial bubbles are one (their ids merge: the lower bubble's id ends while a bubble
+holding its particles goes on). Writes postProcessing/coalescence.csv
+(time,t_star,v_upper,v_lower,bubbles), coalescence_velocity.png, coalescence_snapshots.png and validation.csv.
+Expected (paper Fig. 23): the bubbles merge at Bo = 80 and 200, not at Bo = 8.
+
+Usage: coalescence.py -case DIR -radius R -bond BO [-g 9.81] [-snapshots t1,t2,...]
+"""
+import argparse
+import os
+
+import numpy as np
+
+import mmpsPost as mp
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("-case", default=".")
+    p.add_argument("-radius", type=float, required=True, help="R of the lower bubble (m)")
+    p.add_argument("-bond", type=float, required=True, help="Bond number of the run (8, 80 or 200)")
+    p.add_argument("-g", type=float, default=9.81)
+    p.add_argument("-snapshots", default="0,0.25,0.5,0.75,1.0")
+    a = p.parse_args()
+    path = os.path.join(a.case, "postProcessing", "bubbles.csv")
+    if not os.path.isfile(path):
+        raise mp.PostError(f"{path}: not found; the bubbles function object or mmpsBubbles writes it")
+    d = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    times = np.unique(d["time"])
+    first = d[d["time"] == times[0]]
+    if len(first) < 2:
+        raise mp.PostError(f"{path}: {len(first)} bubble(s) at t = {times[0]:g}; two expected")
+    first = first[np.argsort(first["y"])]
+    lower_id, upper_id = int(first["bubble"][0]), int(first["bubble"][-1])
+    small = 0.05 * first["volume"][0]
+    rows, t_merge = [], None
+    for t in times:
+        b = d[(d["time"] == t) & (d["volume"] >= small)]
+        ids = set(int(x) for x in b["bubble"])
+        v_lo = float(b["v"][b["bubble"] == lower_id][0]) if lower_id in ids else np.nan
+        v_up = float(b["v"][b["bubble"] == upper_id][0]) if upper_id in ids else np.nan
+        if t_merge is None and (lower_id not in ids or upper_id not in ids) and len(b) >= 1:
+            t_merge = t
+        rows.append((t, t * np.sqrt(a.g / a.radius), v_up, v_lo, len(b)))
+    out = os.path.join(a.case, "postProcessing")
+    mp.write_csv(os.path.join(out, "coalescence.csv"), ("time", "t_star", "v_upper", "v_lower", "bubbles"), rows)
+    r = np.array(rows, dtype=float)
+    expected = 0 if a.bond < 20 else 1
+    table = [("coalesced", int(t_merge is not None), expected, None),
+             ("t_star_coalescence", t_merge * np.sqrt(a.g / a.radius) if t_merge is not None else None, None, None),
+             ("bubbles_end", int(r[-1, 4]), None, None),
+             ("v_lower_max", np.nanmax(r[:, 3]), None, None),
+             ("v_upper_max", np.nanmax(r[:, 2]), None, None)]
+    mp.write_validation(a.case, table, mp.read_solver_wall_time(a.case))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    scale = np.sqrt(a.g * a.radius)
+    ax.plot(r[:, 1], r[:, 3] / scale, label="lower bubble (R)")
+    ax.plot(r[:, 1], r[:, 2] / scale, label="upper bubble (1.5 R)")
+    if t_merge is not None:
+        ax.axvline(t_merge * np.sqrt(a.g / a.radius), color="0.5", ls="--", lw=0.8, label="coalescence")
+    ax.set_xlabel("t (g/R)^1/2"), ax.set_ylabel("v / (g R)^1/2"), ax.grid(alpha=0.3), ax.legend()
+    ax.set_title(f"Co-axial coalescence, Bo = {a.bond:g}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "coalescence_velocity.png"), dpi=110)
+    plt.close(fig)
+    want = [float(s) for s in a.snapshots.split(",") if s.strip()]
+    written = mp.list_times(a.case)
+    fig, axs = plt.subplots(1, len(want), figsize=(2.4 * len(want), 3.8), squeeze=False)
+    for ax, tw in zip(axs[0], want):
+        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
+        s = mp.read_time(a.case, name)
+        fl = s["kind"] == mp.KIND_FLUID
+        x, ph = s["points"][fl], s["phase"][fl]
+        gas = ph == np.bincount(ph).argmin()
+        ax.scatter(x[~gas, 0], x[~gas, 1], s=0.1, c="tab:blue")
+        ax.scatter(x[gas, 0], x[gas, 1], s=0.1, c="tab:red")
+        ax.set_aspect("equal"), ax.set_xticks([]), ax.set_title(f"t* = {ts * np.sqrt(a.g / a.radius):.2f}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "coalescence_snapshots.png"), dpi=110)
+    plt.close(fig)
+    print(f"written {out}/coalescence.csv, coalescence_velocity.png, coalescence_snapshots.png")
+
+
+if __name__ == "__main__":
+    mp.run_cli(main)
