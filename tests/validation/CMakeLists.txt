@@ -19,6 +19,10 @@ add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<
 # 3 % and 0.98). The 4 % leaves room for the thread-order noise of the curvature sums at this coarser spacing.
 add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
          "pressure_jump.rel_error<=0.04" "circularity>=0.98")
+# Square droplet 3D at l0 = 0.05 (R/l0 = 5, to t = 1, about 5 minutes): Laplace jump 2 sigma/R within 5 %, the
+# issue's target (measured +3.8 % here). Coarser than the template's 0.04 to keep ctest short; at R/l0 = 5 the
+# curvature of a lattice sphere is -1.5 % off (unit test), which this limit covers.
+add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
 # Measured here: y_c(3) -0.2 %, v_max1 +8.7 % at t +3.6 %, v_max2 +1.7 %, rise-velocity L1 5.0 %, area -11.9 %.
 # The limits leave room for the particle noise of the rise velocity (rms 0.005 m/s about dy_c/dt), which moves
@@ -28,8 +32,21 @@ add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
 add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
          "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.12" "t_v_max1.rel_error<=0.08" "v_c_L1<=0.07"
          "area_change<=0.15")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D risingBubble2D PROPERTIES LABELS validation TIMEOUT 900)
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D PROPERTIES LABELS validation TIMEOUT 900)
+
+# Stiff settings (label "stability", run with ctest -L stability; Alltest leaves it out, see below): each run
+# must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's
+# volume within 2 % (the issue's limits); the speed bound, smallest distance and stranded count are reported.
+# Density ratio 1000 with viscosity ratio 100: risingBubble2D at l0 = 0.04 to t = 1.
+set(stab ${CMAKE_CURRENT_SOURCE_DIR}/runStability.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+add_test(NAME stabilityDensityRatio1000 COMMAND ${stab} risingBubble2D 0.04 1.0 -- -volume 0.02)
+# Bo = 200 coalescence (sigma 1.96) at l0 = 0.02, to t = 0.5 (t (g/R)^1/2 = 5, past the coalescence).
+add_test(NAME stabilityCoalescenceBo200 COMMAND ${stab} coaxialCoalescence2D 0.02 0.5
+         constant/physicalProperties:surfaceTension/0/sigma=1.96 -- -volume 0.02)
+# The Re = 35843 bubble (highReBubble2D) is not in this version.
+set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 PROPERTIES LABELS stability TIMEOUT 900
+                     ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D risingBubble2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
