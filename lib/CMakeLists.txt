@@ -4,6 +4,7 @@ add_library(mmpsLib
   core/Application.cpp
   neighbours/CellGrid.cpp
   output/ParticleIO.cpp
+  output/RunState.cpp
   postProcessing/BubbleAnalysis.cpp
   postProcessing/FunctionObjects.cpp
   preprocessing/ParticleGenerator.cpp

@@ -4,9 +4,12 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "output/ParticleIO.hpp"
+#include "output/RunState.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #ifdef _OPENMP
 #include <omp.h>
@@ -15,17 +18,55 @@
 using namespace mmps;
 namespace fs = std::filesystem;
 
-template <int D>
-int solve(const CaseSettings& s) {
+// Numeric directories without a particles.vtu: an interrupted write (the rename never happened).
+void reportIncompleteTimes(const std::string& caseDir) {
+    for (const auto& e : fs::directory_iterator(caseDir)) {
+        if (!e.is_directory()) continue;
+        const std::string name = e.path().filename().string();
+        char* end = nullptr;
+        std::strtod(name.c_str(), &end);
+        if (end != name.c_str() && *end == '\0' && !fs::exists(e.path() / "particles.vtu"))
+            log::warning("skipping the incomplete time directory " + name + "/ (no particles.vtu: a write was interrupted)");
+    }
+}
+
+// The start time directory chosen by controlDict startFrom.
+std::pair<std::string, double> startDirectory(const CaseSettings& s) {
+    reportIncompleteTimes(s.caseDir);
     const auto times = listTimes(s.caseDir);
     if (times.empty())
         throw InputError("0/particles.vtu", "", 0, "no time directory with particles in the case; run mmpsGenerate first");
-    const auto& [startName, startTime] = times.front();
-    ParticleSet<D> ps = readParticles<D>((fs::path(s.caseDir) / startName / "particles.vtu").string());
-    SemiImplicitSolver<D> solver(s, std::move(ps), startTime);
+    if (s.control.startFrom == "latestTime") return times.back();
+    if (s.control.startFrom == "startTime") {
+        for (const auto& t : times)
+            if (std::abs(t.second - s.control.startTime) <= 1e-9 * std::max(1.0, t.second)) return t;
+        std::string have;
+        for (const auto& t : times) have += (have.empty() ? "" : ", ") + t.first;
+        throw InputError("system/controlDict", "startTime", 0,
+                         "no time directory " + timeName(s.control.startTime) + " with a particles.vtu (the case has " + have + ")");
+    }
+    return times.front();
+}
+
+template <int D>
+int solve(const CaseSettings& s) {
+    const auto [startName, nameTime] = startDirectory(s);
+    const fs::path startDir = fs::path(s.caseDir) / startName;
+    ParticleSet<D> ps = readParticles<D>((startDir / "particles.vtu").string());
+    RunState state;
+    const bool restart = readRunState(startDir.string(), state);
+    // The exact time of the state (a directory name keeps 6 digits: 0.1576 for 0.15760000123).
+    const double startTime = restart ? state.time : nameTime;
+    if (startTime >= s.control.endTime - 1e-9 * s.control.writeInterval) {
+        log::info("  start time " + startName + " is already at endTime " + timeName(s.control.endTime) +
+                  ": nothing to run (raise endTime in system/controlDict to go on)");
+        return 0;
+    }
+    SemiImplicitSolver<D> solver(s, std::move(ps), startTime, restart ? &state : nullptr);
 
     const auto& p = solver.particles();
-    std::printf("  dimension %dD\n  start    t = %s (%s/particles.vtu)\n", D, timeName(startTime).c_str(), startName.c_str());
+    std::printf("  dimension %dD\n  start    t = %s (%s/particles.vtu%s)\n", D, timeName(startTime).c_str(), startName.c_str(),
+                (restart ? ", restart at step " + std::to_string(state.step) : std::string()).c_str());
     std::printf("  particles %zu: fluid %zu, wall %zu, dummy %zu\n", p.size(), p.count(fluidKind), p.count(wallKind),
                 p.count(dummyKind));
     int threads = 1;

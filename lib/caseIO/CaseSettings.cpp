@@ -268,7 +268,7 @@ int readDimension(const std::string& caseDir) {
 ControlSettings readControlDict(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/controlDict");
     d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "backend", "threads",
-                 "logInterval", "functions"});
+                 "logInterval", "functions", "startFrom", "startTime", "stopAt", "maxSpeedRatio"});
     ControlSettings c;
     c.endTime = nonNegative(d, "endTime");
     c.deltaT = positive(d, "deltaT");
@@ -283,6 +283,16 @@ ControlSettings readControlDict(const std::string& caseDir) {
     c.logInterval = positiveOr(d, "logInterval", c.logInterval);
     if (c.deltaT > c.endTime && c.endTime > 0)
         d.at("deltaT").fail("deltaT is larger than endTime; expected deltaT <= endTime");
+    c.startFrom = d.getChoice("startFrom", c.startFrom, {"firstTime", "latestTime", "startTime"});
+    if (c.startFrom == "startTime") {
+        if (!d.has("startTime")) d.fail("startFrom: startTime needs the key 'startTime' (the time directory to start from)");
+        c.startTime = nonNegative(d, "startTime");
+    } else if (d.has("startTime")) {
+        d.at("startTime").fail("startTime is only read with startFrom: startTime; remove it or set startFrom: startTime");
+    }
+    c.stopAt = d.getChoice("stopAt", c.stopAt, {"endTime", "writeNow"});
+    c.maxSpeedRatio = d.get("maxSpeedRatio", c.maxSpeedRatio);
+    if (!(c.maxSpeedRatio == 0 || c.maxSpeedRatio >= 1)) d.at("maxSpeedRatio").fail("expected 0 (no speed guard) or a number >= 1");
     if (d.has("functions")) {
         const DictEntry fns = d.at("functions");
         if (!fns.isMap()) fns.fail("expected a map of function names to {type: bubbles, interval: ...}");
@@ -324,6 +334,10 @@ CaseSettings readCase(const std::string& caseDir) {
     // generateDict first: its domain fixes the dimension that the gravity vector must match.
     c.physics = readPhysicalProperties(caseDir, readDimension(caseDir));
     c.generate = readGenerateDict(caseDir, &c.physics);
+    {
+        std::error_code ec;
+        c.controlDictTime = std::filesystem::last_write_time(std::filesystem::path(caseDir) / "system" / "controlDict", ec);
+    }
     c.control = readControlDict(caseDir);
     c.schemes = readSchemes(caseDir);
     c.solution = readSolution(caseDir);

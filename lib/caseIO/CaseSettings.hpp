@@ -1,6 +1,7 @@
 // The settings of a case, read and checked from its five dictionaries.
 // Each struct documents its keys; the README's dictionary reference lists the same keys and defaults.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,15 @@ struct ControlSettings {
     int threads = 0;             // 0: all cores
     double logInterval = 2.0;    // wall seconds between progress lines
     std::vector<FunctionObject> functions;
+    // Where the run starts: firstTime (the earliest time directory), latestTime (a restart), or startTime.
+    std::string startFrom = "firstTime";
+    double startTime = 0;        // with startFrom: startTime, the time directory to start from
+    // endTime: run to endTime; writeNow: write the current time and stop (set while the run goes, the solver
+    // re-reads controlDict when it changes, as OpenFOAM's runTimeModifiable).
+    std::string stopAt = "endTime";
+    // Divergence guard: the run ends (last good and failing states written) when |u|max exceeds maxSpeedRatio
+    // times the physical speed bound sqrt(2 dP / rho_max); 0 switches the guard off.
+    double maxSpeedRatio = 10;
 };
 
 // system/mpsSchemes
@@ -111,6 +121,8 @@ struct PhysicalProperties {
 
 struct CaseSettings {
     std::string caseDir;
+    // When system/controlDict was read (taken before reading it): the solver re-reads the file once it is newer.
+    std::filesystem::file_time_type controlDictTime{};
     ControlSettings control;
     SchemeSettings schemes;
     SolutionSettings solution;

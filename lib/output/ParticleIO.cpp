@@ -113,7 +113,7 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
     reader->Update();
     vtkUnstructuredGrid* grid = reader->GetOutput();
     if (reader->GetErrorCode() != 0 || !grid || !grid->GetPoints())
-        throw InputError(file, "", 0, "not a readable VTK XML unstructured grid (truncated or corrupt?)");
+        throw InputError(file, "", 0, "not a readable VTK XML unstructured grid (truncated or corrupt, or a point array shorter than NumberOfPoints); write it again with mmpsGenerate or the solver");
     const vtkIdType n = grid->GetNumberOfPoints();
     vtkPointData* pd = grid->GetPointData();
     auto array = [&](const char* name, int components) {

@@ -7,6 +7,7 @@
 // with c_j = 1 for the bubble's particles and 0 for every other fluid particle (Gaussian of Eq. 16), sampled on a
 // grid of gridSpacing l0. Centroid and velocity are particle means (all particles carry the same volume l0^D).
 #pragma once
+#include "output/RunState.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <vtkPolyData.h>
@@ -50,6 +51,9 @@ template <int D>
 class BubbleTracker {
 public:
     void assign(std::vector<Bubble<D>>& bubbles);
+    // Its memory, saved with a time directory so that a restart keeps the ids.
+    TrackerState state() const { return {nextLabel_, previousLabels_, previousIds_}; }
+    void restore(const TrackerState& s) { nextLabel_ = s.nextLabel, previousLabels_ = s.labels, previousIds_ = s.ids; }
 
 private:
     std::vector<std::vector<std::int64_t>> previousIds_;

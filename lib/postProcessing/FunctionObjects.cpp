@@ -58,26 +58,29 @@ Vec<D> upwardDirection(const PhysicalProperties& phys) {
 }
 
 template <int D>
-BubblesFunction<D>::BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime)
+BubblesFunction<D>::BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime,
+                                    const FunctionState* restart)
     : f_(f), caseDir_(s.caseDir), l0_(s.generate.spacing), up_(upwardDirection<D>(s.physics)) {
     settings_.phase = dispersedPhase(s.physics, f.phase, "system/controlDict: functions." + f.name + ".phase");
     settings_.linkDistance = f.linkDistance;
     settings_.smoothingRadius = f.smoothingRadius;
-    // A restart keeps the rows before its start time and continues the file.
+    next_ = restart ? restart->nextTime : startTime;
+    if (restart) tracker_.restore(restart->tracker);
+    // A restart keeps the rows before its next evaluation and continues the file.
     const fs::path file = fs::path(caseDir_) / "postProcessing" / (f.name + ".csv");
     fs::create_directories(file.parent_path());
     std::string kept;
+    const double keepBefore = next_ - 1e-9 * f_.interval;
     if (startTime > 0 && fs::exists(file)) {
         std::ifstream in(file);
         std::string line;
         std::getline(in, line);
         while (std::getline(in, line))
-            if (std::strtod(line.c_str(), nullptr) < startTime - 1e-12) kept += line + '\n';
+            if (std::strtod(line.c_str(), nullptr) < keepBefore) kept += line + '\n';
     }
     std::ofstream out(file, std::ios::trunc);
     out << bubblesCsvHeader() << '\n' << kept;
     if (!out) throw SolverError("cannot write " + file.string());
-    next_ = startTime;
 }
 
 template <int D>

@@ -16,9 +16,13 @@ namespace mmps {
 template <int D>
 class BubblesFunction {
 public:
-    BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime);
+    // `restart`: its state saved with the start time directory; the CSV keeps the rows before the restored
+    // next evaluation (before startTime without one), so a restart neither repeats nor loses rows.
+    BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime, const FunctionState* restart = nullptr);
     double nextTime() const { return next_; }
     void execute(const ParticleSet<D>& ps, double time, bool writeInterface);
+    // What a restart needs to continue the same rows and bubble ids.
+    FunctionState state() const { return {f_.name, next_, tracker_.state()}; }
 
 private:
     FunctionObject f_;

@@ -10,6 +10,7 @@
 #include "output/ParticleIO.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -59,8 +60,10 @@ std::string ActiveModels::describe() const {
 }
 
 template <int D>
-SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> particles, double startTime)
+SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> particles, double startTime,
+                                          const RunState* restart)
     : s_(s), ps_(std::move(particles)), ppe_(s.solution), time_(startTime) {
+    if (restart) restart_ = *restart, restarted_ = true, steps_ = restart->step;
     const GenerateSettings& g = s_.generate;
     box_ = latticeBox(g, s_.schemes);
     const double l0 = g.spacing;
@@ -137,6 +140,9 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         surfaceParameters_.n0 = c_.n0G;
         surfaceParameters_.minGradient = 1e-3 / l0;
     }
+    // The pressure scale (sound speeds, speed bound) is fixed by the first start, so that a restart continues
+    // with the same sound speeds rather than ones from its current velocities.
+    pressureScale_ = restarted_ && restart_.pressureScale > 0 ? restart_.pressureScale : characteristicPressure();
     chooseSoundSpeeds();
 
     // The neighbour grid covers the box, its wall layers and one spacing of margin.
@@ -204,7 +210,7 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
     const auto& phases = s_.physics.phases;
     soundSpeed_.assign(phases.size(), 0.0);
     if (!models_.compressible) return;
-    const double dP = characteristicPressure();
+    const double dP = pressureScale_;
     for (std::size_t k = 0; k < phases.size(); ++k) {
         if (!phases[k].compressible) continue;
         double cs = dP > 0 ? std::sqrt(dP / (phases[k].rho * s_.schemes.densityVariation)) : 0;
@@ -360,6 +366,12 @@ void SemiImplicitSolver<D>::advance(double dt) {
     {
         ScopedTimer t(timers_.ppeSolve);
         lastPpe_ = ppe_.solve(ps_.pressure);
+        // A residual above the right-hand side's norm (or NaN) is divergence, not slow convergence.
+        if (!(lastPpe_.residual <= 1.0))
+            throw SolverError("the pressure Poisson equation diverged at t = " + timeName(time_) + " (relative residual " +
+                              std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
+                              " iterations); reduce deltaT or maxCourant in system/controlDict, or try solver: CHOLMOD "
+                              "in system/mpsSolution");
         if (!lastPpe_.converged)
             log::warning("PPE did not converge at t = " + timeName(time_) + ": residual " +
                          std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
@@ -407,11 +419,34 @@ void SemiImplicitSolver<D>::checkState() const {
     }
 }
 
+// A time directory: the run state first (uniform/time), then particles.vtu, whose rename completes it.
+template <int D>
+RunState SemiImplicitSolver<D>::runState(double time, long step) const {
+    RunState state;
+    state.time = time, state.step = step, state.pressureScale = pressureScale_;
+    if (monitor_) state.initialPhaseVolume = monitor_->initialVolumes();
+    for (const auto& f : functions_) state.functions.push_back(f.state());
+    return state;
+}
+
+// The last good state after a failure: particles and run state only.
+template <int D>
+void SemiImplicitSolver<D>::writeState(const std::string& dir, const ParticleSet<D>& ps, double time, long step) const {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw SolverError("cannot create '" + dir + "': " + ec.message() + "; earlier results are intact");
+    writeRunState(dir, runState(time, step));
+    writeParticles<D>((fs::path(dir) / "particles.vtu").string(), ps, time);
+}
+
 template <int D>
 void SemiImplicitSolver<D>::write() const {
     ScopedTimer t(timers_.output);
     const fs::path dir = fs::path(s_.caseDir) / timeName(time_);
-    fs::create_directories(dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw SolverError("cannot create '" + dir.string() + "': " + ec.message() + "; earlier results are intact");
+    writeRunState(dir.string(), runState(time_, steps_));
     std::vector<double> surface(ps_.size(), 0.0);
     for (std::size_t i = 0; i < surface_.size() && i < ps_.size(); ++i) surface[i] = surface_[i];
     ExtraFields extra;
@@ -457,6 +492,7 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
     for (int i = 0; i < n && i < int(n_.size()); ++i)
         if (ps_.kind[i] == fluidKind && n_[i] > 0) r.phaseVolume[ps_.phase[i]] += cell * c_.n0G / n_[i];
     monitor_->record(r);
+    checkSpeed(r.maxSpeed);
 }
 
 // Function objects whose time has come (the start time included); their cost counts as output.
@@ -467,38 +503,126 @@ void SemiImplicitSolver<D>::executeFunctions(bool writeTime) {
         if (time_ >= f.nextTime() - 1e-9 * s_.control.writeInterval) f.execute(ps_, time_, writeTime);
 }
 
+// The divergence guard on speed: far past what the scene's pressure scale can produce is a blow-up.
+template <int D>
+void SemiImplicitSolver<D>::checkSpeed(double maxSpeed) const {
+    const double bound = monitor_->speedBound(), ratio = s_.control.maxSpeedRatio;
+    if (!(ratio > 0 && bound > 0 && maxSpeed > ratio * bound)) return;
+    int worst = 0;
+    for (int i = 1; i < int(ps_.size()); ++i)
+        if (norm2(ps_.velocity[i]) > norm2(ps_.velocity[worst])) worst = i;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "speed %.4g m/s at t = %s is %.3g times the physical bound %.4g m/s in ", maxSpeed,
+                  timeName(time_).c_str(), maxSpeed / bound, bound);
+    throw SolverError(buf + particleDescription(worst) +
+                      "; the run is diverging: reduce deltaT or maxCourant in system/controlDict (maxSpeedRatio sets this guard)");
+}
+
+// runTimeModifiable: a changed controlDict takes effect at the next step; a bad edit is reported and ignored.
+template <int D>
+bool SemiImplicitSolver<D>::rereadControlDict() {
+    const fs::path file = fs::path(s_.caseDir) / "system" / "controlDict";
+    std::error_code ec;
+    const auto stamp = fs::last_write_time(file, ec);
+    if (ec || stamp == controlDictStamp_) return false;
+    controlDictStamp_ = stamp;
+    ControlSettings c;
+    try {
+        c = readControlDict(s_.caseDir);
+    } catch (const InputError& e) {
+        log::warning(std::string("system/controlDict changed but is not valid, so the run goes on with the settings it had: ") +
+                     e.what());
+        return false;
+    }
+    ControlSettings& now = s_.control;
+    std::string changes;
+    auto change = [&](const char* key, double& value, double next) {
+        if (value == next) return;
+        changes += std::string(changes.empty() ? "" : ", ") + key + " " + timeName(value) + " -> " + timeName(next);
+        value = next;
+    };
+    const double writeInterval = now.writeInterval;
+    change("endTime", now.endTime, c.endTime);
+    change("writeInterval", now.writeInterval, c.writeInterval);
+    change("deltaT", now.deltaT, c.deltaT);
+    change("maxCourant", now.maxCourant, c.maxCourant);
+    change("maxDiffusion", now.maxDiffusion, c.maxDiffusion);
+    change("logInterval", now.logInterval, c.logInterval);
+    change("maxSpeedRatio", now.maxSpeedRatio, c.maxSpeedRatio);
+    if (c.stopAt != now.stopAt) changes += std::string(changes.empty() ? "" : ", ") + "stopAt " + now.stopAt + " -> " + c.stopAt;
+    now.stopAt = c.stopAt;
+    if (!changes.empty()) log::info("system/controlDict changed at t = " + timeName(time_) + ": " + changes);
+    return now.writeInterval != writeInterval;
+}
+
+namespace {
+// The signal that asks the run to stop (0: none). A second one ends the process at once.
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void requestStop(int sig) {
+    if (stopSignal) {
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+    }
+    stopSignal = sig;
+}
+struct StopSignals {
+    void (*previousInt)(int), (*previousTerm)(int);
+    StopSignals() {
+        stopSignal = 0;
+        previousInt = std::signal(SIGINT, requestStop);
+        previousTerm = std::signal(SIGTERM, requestStop);
+    }
+    ~StopSignals() {
+        std::signal(SIGINT, previousInt);
+        std::signal(SIGTERM, previousTerm);
+    }
+};
+} // namespace
+
 template <int D>
 void SemiImplicitSolver<D>::run() {
-    const ControlSettings& ctl = s_.control;
+    ControlSettings& ctl = s_.control;
     const auto wall0 = Clock::now();
     auto lastLog = wall0;
     long lastLogSteps = steps_;
-    const double eps = 1e-9 * ctl.writeInterval;
-    double nextWrite = (std::floor(time_ / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval;
+    auto writeEps = [&] { return 1e-9 * ctl.writeInterval; };
+    auto nextWriteAfter = [&](double t) { return (std::floor(t / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval; };
+    double nextWrite = nextWriteAfter(time_);
     double lastWritten = time_;
-    for (const FunctionObject& f : ctl.functions) functions_.emplace_back(f, s_, time_);
+    for (const FunctionObject& f : ctl.functions) functions_.emplace_back(f, s_, time_, restart_.function(f.name));
     {
         std::vector<std::string> names;
         for (const Phase& ph : s_.physics.phases) names.push_back(ph.name);
         double rhoMax = 0;
         for (const Phase& ph : s_.physics.phases) rhoMax = std::max(rhoMax, ph.rho);
         // The physical speed bound: what the characteristic pressure can accelerate the heaviest phase to.
-        const double bound = rhoMax > 0 ? std::sqrt(2.0 * characteristicPressure() / rhoMax) : 0.0;
+        const double bound = rhoMax > 0 ? std::sqrt(2.0 * pressureScale_ / rhoMax) : 0.0;
         monitor_ = std::make_unique<StabilityMonitor>(s_.caseDir, names, bound, time_);
+        monitor_->setInitialVolumes(restart_.initialPhaseVolume);
     }
+    controlDictStamp_ = s_.controlDictTime;
+    const StopSignals signals;
+    std::string stopReason;
+    double attempted = time_;
     try {
         executeFunctions(true);
-        while (time_ < ctl.endTime - eps) {
+        while (true) {
+            if (rereadControlDict()) nextWrite = nextWriteAfter(time_);
+            if (stopSignal) stopReason = stopSignal == SIGINT ? "SIGINT" : "SIGTERM";
+            else if (ctl.stopAt == "writeNow") stopReason = "stopAt: writeNow in system/controlDict";
+            if (!stopReason.empty() || time_ >= ctl.endTime - writeEps()) break;
             double dt = stableTimeStep();
             // Land exactly on write times and endTime, without leaving a sliver step behind.
             const double target = std::min(nextWrite, ctl.endTime);
             const double remaining = target - time_;
             if (remaining <= dt * (1 + 1e-9)) dt = remaining;
             else if (remaining < 2 * dt) dt = 0.5 * remaining;
+            lastGood_ = ps_, lastGoodTime_ = time_, lastGoodStep_ = steps_;
+            attempted = time_ + dt;
             advance(dt);
-            if (std::abs(time_ - target) < eps) time_ = target;
+            if (std::abs(time_ - target) < writeEps()) time_ = target;
             monitorStability(dt);
-            const bool writeTime = std::abs(time_ - nextWrite) < eps;
+            const bool writeTime = std::abs(time_ - nextWrite) < writeEps();
             if (writeTime) {
                 write();
                 lastWritten = time_;
@@ -517,14 +641,21 @@ void SemiImplicitSolver<D>::run() {
                 lastLog = now, lastLogSteps = steps_;
             }
         }
-        if (std::abs(time_ - lastWritten) > eps) write();
+        if (std::abs(time_ - lastWritten) > writeEps()) write();
+        if (!stopReason.empty())
+            log::info("\nStopped by " + stopReason + " at t = " + timeName(time_) + " (written " + timeName(time_) +
+                      "/); continue with startFrom: latestTime in system/controlDict");
     } catch (const SolverError& e) {
-        // Keep what was computed: the failing state goes beside the last written time.
-        const fs::path dir = fs::path(s_.caseDir) / (timeName(time_) + ".failed");
+        // Keep what was computed: the last good state as a time directory, the failing one beside it.
+        const std::string good = (fs::path(s_.caseDir) / timeName(lastGoodTime_)).string();
+        const std::string failed = (fs::path(s_.caseDir) / (timeName(attempted) + ".failed")).string();
         try {
-            fs::create_directories(dir);
-            writeParticles<D>((dir / "particles.vtu").string(), ps_, time_);
-            log::info("the failing state is in " + dir.string() + "; the last good written time is " + timeName(lastWritten));
+            if (lastGood_.size() > 0 && std::abs(lastGoodTime_ - lastWritten) > writeEps()) writeState(good, lastGood_, lastGoodTime_, lastGoodStep_);
+            writePvd(s_.caseDir);
+            fs::create_directories(failed);
+            writeParticles<D>((fs::path(failed) / "particles.vtu").string(), ps_, attempted);
+            log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) + "), the failing state " + failed +
+                      "/; restart from the good one with startFrom: latestTime after the change suggested below");
         } catch (...) {
         }
         throw;

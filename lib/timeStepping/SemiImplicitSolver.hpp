@@ -12,7 +12,9 @@
 #include "postProcessing/FunctionObjects.hpp"
 #include "pressure/PressurePoisson.hpp"
 #include "timeStepping/StabilityMonitor.hpp"
+#include "output/RunState.hpp"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,9 +42,13 @@ struct StepTimers {
 template <int D>
 class SemiImplicitSolver {
 public:
-    SemiImplicitSolver(const CaseSettings& settings, ParticleSet<D> particles, double startTime);
+    // `restart`: the run state saved with the start time directory (nullptr for a first start).
+    SemiImplicitSolver(const CaseSettings& settings, ParticleSet<D> particles, double startTime,
+                       const RunState* restart = nullptr);
 
     // Runs to endTime, writing time directories at writeInterval; logs progress and the summary.
+    // SIGINT/SIGTERM or stopAt: writeNow write the current time and return; controlDict edits take effect at
+    // the next step. A SolverError writes the last good state (T/) and the failing one (T.failed/) and rethrows.
     void run();
     // One step of size dt.
     void advance(double dt);
@@ -70,6 +76,10 @@ private:
     void buildGrid(const char* stage);
     void checkState() const;
     void write() const;
+    RunState runState(double time, long step) const;
+    void writeState(const std::string& dir, const ParticleSet<D>& ps, double time, long step) const;
+    bool rereadControlDict();
+    void checkSpeed(double maxSpeed) const;
     void executeFunctions(bool writeTime);
     void monitorStability(double dt);
     double characteristicPressure() const;
@@ -100,6 +110,14 @@ private:
     std::vector<Vec<D>> uStar_, uNew_;
     std::vector<BubblesFunction<D>> functions_;
     std::unique_ptr<StabilityMonitor> monitor_;
+    double pressureScale_ = 0;  // characteristicPressure() at the first start, kept by restarts
+    RunState restart_;          // what the start time directory held (functions, monitor volumes)
+    bool restarted_ = false;
+    // The state before the current step, written as the last good time when the step fails.
+    ParticleSet<D> lastGood_;
+    double lastGoodTime_ = 0;
+    long lastGoodStep_ = 0;
+    std::filesystem::file_time_type controlDictStamp_{};
     double time_ = 0;
     long steps_ = 0;
     mutable StepTimers timers_;

@@ -24,7 +24,7 @@ StabilityMonitor::StabilityMonitor(const std::string& caseDir, const std::vector
         std::string line;
         std::getline(in, line);
         while (std::getline(in, line))
-            if (std::strtod(line.c_str(), nullptr) < startTime - 1e-12) kept += line + '\n';
+            if (std::strtod(line.c_str(), nullptr) <= startTime * (1 + 1e-12)) kept += line + '\n';
     }
     out_.open(file, std::ios::trunc);
     out_ << "time,step,dt,ppe_iterations,ppe_residual,ppe_converged,max_speed,speed_bound,min_distance_l0,stranded";

@@ -24,13 +24,18 @@ struct StabilityRecord {
 
 class StabilityMonitor {
 public:
-    // Opens postProcessing/stability.csv (a restart keeps the rows before startTime).
+    // Opens postProcessing/stability.csv (a restart keeps the rows up to its start time: they are the steps before it).
     StabilityMonitor(const std::string& caseDir, const std::vector<std::string>& phaseNames, double speedBound,
                      double startTime);
     void record(const StabilityRecord& r);
     // Log lines: PPE failures, worst speed ratio, smallest distance, largest volume change per phase, stranded.
     std::vector<std::string> summary() const;
     double speedBound() const { return speedBound_; }
+    // The reference volumes of volume_change (the first record's); a restart hands them on.
+    const std::vector<double>& initialVolumes() const { return initialVolume_; }
+    void setInitialVolumes(const std::vector<double>& v) {
+        if (!v.empty()) initialVolume_ = v, worstVolumeChange_.assign(v.size(), 0.0);
+    }
 
 private:
     std::string file_;

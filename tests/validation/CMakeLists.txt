@@ -50,3 +50,12 @@ set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 PROPERT
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+
+# Restart and interruption on the rising bubble (l0 = 0.04, to t = 0.4): a restart at a write time and one after
+# SIGTERM reproduce the uninterrupted run bit for bit; stopAt: writeNow and an endTime edit during the run take
+# effect; an incomplete time directory is skipped with a message.
+add_test(NAME restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(restart PROPERTIES LABELS "validation;restart" TIMEOUT 600 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+# Divergence guard and write faults: the last good state and the failing one are kept, the message names them.
+add_test(NAME divergence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(divergence PROPERTIES LABELS "validation;input" TIMEOUT 600 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")

@@ -29,6 +29,23 @@ expect() {
     echo "ok   $name: $(cat "$c/stderr")"
   fi
 }
+# expect_case APP NAME FILE EXPECTED_TEXT SETUP: runs SETUP (shell, in the copied case) instead of an entry edit
+expect_case() {
+  local app="$1" name="$2" file="$3" text="$4" setup="$5"
+  local c="$work/bad_$name"
+  rm -rf "$c"; cp -r "$base" "$c"
+  ( cd "$c" && eval "$setup" ) > /dev/null 2>&1
+  local before; before=$(cd "$c" && find . -type f ! -name 'std*' -exec md5sum {} + | sort)
+  "$app" -case "$c" > "$c/stdout" 2> "$c/stderr"; local rc=$?
+  local lines; lines=$(grep -c . "$c/stderr")
+  if [ $rc -ne 1 ] || [ "$lines" -ne 1 ] || ! grep -qF "$file" "$c/stderr" || ! grep -qF "$text" "$c/stderr" \
+     || [ "$before" != "$(cd "$c" && find . -type f ! -name 'std*' -exec md5sum {} + | sort)" ]; then
+    echo "FAIL $name: rc=$rc, stderr: $(cat "$c/stderr")"; fails=$((fails + 1))
+  else
+    echo "ok   $name: $(cat "$c/stderr")"
+  fi
+}
+
 expect mmpsSolver yamlSyntax system/controlDict - 'endTime: [0.4\ndeltaT: 1e-3\nwriteInterval: 0.1\n' "YAML syntax error"
 expect mmpsSolver unknownKey system/controlDict - 'endTime: 0.4\ndeltaT: 1e-3\nwriteIntervall: 0.1\n' "did you mean 'writeInterval'"
 expect mmpsSolver wrongType system/controlDict endTime soon "expected a number"
@@ -46,5 +63,56 @@ expect mmpsSolver missingFile system/mpsSolution - 'pressure: {solver: LU}\n' "e
 expect mmpsSolver soundSpeedUnknownPhase system/mpsSchemes compressibility '{soundSpeed: {air: 340}}' "unknown phase 'air'"
 expect mmpsSolver soundSpeedNotCompressible system/mpsSchemes compressibility '{soundSpeed: {water: 1500}}' "is not compressible"
 expect mmpsSolver smoothingRadiusRange system/mpsSchemes surfaceTension '{smoothingRadius: 9}' "between 1.5 and 6"
+# controlDict: ranges and contradictory settings
+expect mmpsSolver maxCourantRange system/controlDict maxCourant 2 "expected a number in (0, 1]"
+expect mmpsSolver maxDiffusionRange system/controlDict maxDiffusion 0.9 "expected a number in (0, 0.5]"
+expect mmpsSolver negativeThreads system/controlDict threads -1 "key 'threads'"
+expect mmpsSolver unknownBackend system/controlDict backend gpu "key 'backend'"
+expect mmpsSolver deltaTOverEndTime system/controlDict deltaT 5 "deltaT is larger than endTime"
+expect mmpsSolver zeroLogInterval system/controlDict logInterval 0 "key 'logInterval'"
+expect mmpsSolver startTimeWithoutKey system/controlDict startFrom startTime "needs the key 'startTime'"
+expect mmpsSolver startTimeContradiction system/controlDict startTime 0.5 "only read with startFrom: startTime"
+expect_case mmpsSolver startTimeMissingDir system/controlDict "no time directory 0.7" 'printf "startFrom: startTime\nstartTime: 0.7\n" >> system/controlDict'
+expect mmpsSolver unknownStopAt system/controlDict stopAt later "key 'stopAt'"
+expect mmpsSolver maxSpeedRatioRange system/controlDict maxSpeedRatio 0.5 "expected 0 (no speed guard)"
+expect mmpsSolver functionUnknownType system/controlDict functions '{f: {type: probes, interval: 0.1}}' "key 'functions.f.type'"
+expect mmpsSolver functionNoInterval system/controlDict functions '{f: {type: bubbles}}' "key 'functions.f.interval'"
+expect mmpsSolver functionUnknownPhase system/controlDict functions '{f: {type: bubbles, interval: 0.1, phase: oil}}' "unknown phase 'oil'"
+# mpsSolution and mpsSchemes
+expect mmpsSolver toleranceRange system/mpsSolution pressure/tolerance 2 "expected a relative tolerance < 1"
+expect mmpsSolver zeroMaxIter system/mpsSolution pressure/maxIter 0 "expected a positive number of iterations"
+expect mmpsSolver unknownPreconditioner system/mpsSolution pressure/preconditioner AMG "key 'pressure.preconditioner'"
+expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
+expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
+expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
+# physicalProperties
+expect mmpsSolver noPhases constant/physicalProperties - 'gravity: [0, -9.81]\nphases: {}\n' "key 'phases'"
+expect mmpsSolver phaseWithoutRho constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {mu: 1.0e-3}\n' "key 'phases.water.rho'"
+expect mmpsSolver compressibleNotBool constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3, compressible: maybe}\n' "key 'phases.water.compressible'"
+expect mmpsSolver sigmaUnknownPhase constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\nsurfaceTension:\n  - {between: [water, oil], sigma: 0.07}\n' "oil"
+expect mmpsSolver negativeSigma constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\n  air: {rho: 1, mu: 1.0e-5}\nsurfaceTension:\n  - {between: [water, air], sigma: -1}\n' "surfaceTension"
+# generateDict: geometry
+expect mmpsGenerate domainInverted system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [-0.5, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.146, 0.292], phase: water}\n' "key 'domain"
+expect mmpsGenerate domainDimensions system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365, 0.1]}\nregions:\n  - {type: box, min: [0, 0], max: [0.146, 0.292], phase: water}\n' "key 'domain"
+expect mmpsGenerate unknownRegionType system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: triangle, min: [0, 0], max: [0.1, 0.1], phase: water}\n' "key 'regions[0].type'"
+expect mmpsGenerate regionUnknownPhase system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.1, 0.1], phase: oil}\n' "oil"
+expect mmpsGenerate negativeRadius system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: circle, centre: [0.2, 0.2], radius: -0.1, phase: water}\n' "radius"
+expect mmpsGenerate unknownBoundary system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nboundary: {xMin: slippery, xMax: noSlip, yMin: noSlip, yMax: noSlip}\nregions:\n  - {type: box, min: [0, 0], max: [0.146, 0.292], phase: water}\n' "key 'boundary.xMin'"
+expect mmpsGenerate regionVelocityDimension system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.1, 0.1], phase: water, velocity: [1, 0, 0]}\n' "velocity"
+# particle files and time directories
+expect_case mmpsSolver truncatedVtu 0/particles.vtu "truncated or corrupt" 'head -c 3000 0/particles.vtu > x && mv x 0/particles.vtu'
+expect_case mmpsSolver garbageVtu 0/particles.vtu "truncated or corrupt" 'echo "not xml at all" > 0/particles.vtu'
+expect_case mmpsSolver vtuArrayLength 0/particles.vtu "shorter than NumberOfPoints" 'python3 -c "
+import meshio, re
+m = meshio.read(\"0/particles.vtu\"); meshio.write(\"a.vtu\", m, binary=False)
+t = open(\"a.vtu\").read()
+t = re.sub(r\"(Name=.pressure.[^>]*>\s*)(\S+\s+)\", r\"\1\", t, count=1)
+open(\"0/particles.vtu\", \"w\").write(t)" && rm a.vtu'
+expect_case mmpsSolver noTimeDirectory 0/particles.vtu "run mmpsGenerate first" 'rm -rf 0'
+expect_case mmpsSolver corruptRunState uniform/time "corrupt run state" 'mkdir -p 0/uniform && printf "time: [oops\n" > 0/uniform/time && printf "startFrom: latestTime\n" >> system/controlDict'
+expect_case mmpsSolver phaseIndexOutOfRange 0/particles.vtu "phases" 'python3 -c "
+import meshio, numpy as np
+m = meshio.read(\"0/particles.vtu\"); m.point_data[\"phase\"] = np.where(m.point_data[\"kind\"] == 0, 3, m.point_data[\"phase\"]).astype(np.int32)
+meshio.write(\"0/particles.vtu\", m)"'
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Divergence and write faults end with a clear message and keep what was computed:
+#  1  a run that blows up (risingBubble2D with reGradient 2.1 at l0 = 0.04, README "Known limitations") stops at the
+#     speed guard: exit code 1, one error line naming the speed, the bound and the particle, the last good state
+#     as a time directory T/ (restartable) and the failing state as T'.failed/;
+#  2  the same with the guard off (maxSpeedRatio: 0) still ends cleanly, on NaN or a particle leaving the domain;
+#  3  a time directory that cannot be created (a file stands in its place) ends with a message naming it, and the
+#     times written before are intact.
+#   divergence.sh SOURCE_ROOT WORK_DIR
+set -uo pipefail
+root="$1"; work="$2/divergence"
+. "$root/etc/bashrc"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+rm -rf "$work"; mkdir -p "$work"
+base="$work/base"
+cp -r "$root/caseTemplates/risingBubble2D" "$base"
+mmpsDictionary -case "$base" system/generateDict -entry spacing -set 0.04 > /dev/null
+mmpsDictionary -case "$base" system/controlDict -entry endTime -set 1.0 > /dev/null
+mmpsDictionary -case "$base" system/controlDict -entry writeInterval -set 0.1 > /dev/null
+mmpsGenerate -case "$base" > /dev/null || { echo "FAIL: generate"; exit 1; }
+
+# check NAME TEXT: exit code 1, one stderr line with TEXT, a good time directory and a .failed one
+check() {
+  local c="$work/$1" text="$2" rc="$3"
+  local lines; lines=$(grep -c . "$c/stderr")
+  [ "$rc" -eq 1 ] || fail "$1: exit code $rc, expected 1"
+  [ "$lines" -eq 1 ] || fail "$1: $lines error lines, expected 1"
+  grep -q "$text" "$c/stderr" || fail "$1: the error does not say '$text': $(cat "$c/stderr")"
+  grep -q "particle id" "$c/stderr" || fail "$1: the error does not name the particle"
+  local failed; failed=$(ls -d "$c"/*.failed 2>/dev/null | head -1)
+  [ -n "$failed" ] && [ -f "$failed/particles.vtu" ] || fail "$1: no T.failed/particles.vtu"
+  local good; good=$(grep -o "last good state is [^ ]*" "$c/log" | sed 's/.* is //; s|/$||')
+  [ -n "$good" ] && [ -f "$good/particles.vtu" ] && [ -f "$good/uniform/time" ] || fail "$1: no last good time directory ($good)"
+  echo "$1: $(cat "$c/stderr")"
+}
+
+cp -r "$base" "$work/guard"
+mmpsDictionary -case "$work/guard" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
+mmpsSolver -case "$work/guard" > "$work/guard/log" 2> "$work/guard/stderr"
+check guard "times the physical bound" $?
+
+cp -r "$work/base" "$work/noGuard"
+mmpsDictionary -case "$work/noGuard" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
+printf 'maxSpeedRatio: 0\n' >> "$work/noGuard/system/controlDict"
+mmpsSolver -case "$work/noGuard" > "$work/noGuard/log" 2> "$work/noGuard/stderr"
+check noGuard "NaN or Inf\|left the domain\|diverged" $?
+
+cp -r "$base" "$work/writeFault"
+: > "$work/writeFault/0.2"   # a file where the solver must create the directory 0.2
+mmpsSolver -case "$work/writeFault" > "$work/writeFault/log" 2> "$work/writeFault/stderr"; rc=$?
+[ $rc -eq 1 ] || fail "writeFault: exit code $rc"
+grep -q "cannot create '.*0.2'" "$work/writeFault/stderr" || fail "writeFault: $(cat "$work/writeFault/stderr")"
+python3 -c "import meshio; meshio.read('$work/writeFault/0.1/particles.vtu')" || fail "writeFault: 0.1 is not intact"
+echo "writeFault: $(cat "$work/writeFault/stderr")"
+
+echo "$fails failures"
+[ $fails -eq 0 ]

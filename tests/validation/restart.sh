@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Restart and interruption on the rising bubble (risingBubble2D at l0 = 0.04, to t = 0.4):
+#  A  one uninterrupted run;
+#  B  run to t = 0.1 (a write time), then startFrom: latestTime with endTime 0.4;
+#  C  a run stopped by SIGTERM part-way (it writes the current time and exits 0), then restarted;
+#  D  a run told to stop by editing controlDict (stopAt: writeNow), and one whose endTime is cut during the run;
+#  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so.
+# B and C must reproduce A bit for bit at t = 0.4: every particle array, and the bubbles and stability CSVs.
+#   restart.sh SOURCE_ROOT WORK_DIR
+set -uo pipefail
+root="$1"; work="$2/restart"
+. "$root/etc/bashrc"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+rm -rf "$work"; mkdir -p "$work"
+base="$work/base"
+cp -r "$root/caseTemplates/risingBubble2D" "$base"
+mmpsDictionary -case "$base" system/generateDict -entry spacing -set 0.04 > /dev/null
+mmpsDictionary -case "$base" system/controlDict -entry endTime -set 0.4 > /dev/null
+mmpsDictionary -case "$base" system/controlDict -entry writeInterval -set 0.1 > /dev/null
+mmpsGenerate -case "$base" > /dev/null || { echo "FAIL: generate"; exit 1; }
+export OMP_NUM_THREADS=2   # bit-for-bit needs the same threads in every run
+set_entry() { mmpsDictionary -case "$1" system/controlDict -entry "$2" -set "$3" > /dev/null; }
+
+# compare.py A B: exit 0 when the particle files and CSVs of two cases are identical at t = 0.4
+cat > "$work/compare.py" <<'PY'
+import sys, numpy as np, meshio
+a, b = sys.argv[1:3]
+ma, mb = meshio.read(f"{a}/0.4/particles.vtu"), meshio.read(f"{b}/0.4/particles.vtu")
+bad = []
+if not np.array_equal(ma.points, mb.points): bad.append(f"points (max diff {np.abs(ma.points - mb.points).max():.3g})")
+for k in ma.point_data:
+    if not np.array_equal(ma.point_data[k], mb.point_data[k]): bad.append(k)
+for f in ("bubbles.csv", "stability.csv"):
+    ta, tb = open(f"{a}/postProcessing/{f}").read(), open(f"{b}/postProcessing/{f}").read()
+    if ta != tb: bad.append(f"{f} ({ta.count(chr(10))} against {tb.count(chr(10))} lines)")
+print("identical" if not bad else "differ: " + ", ".join(bad))
+sys.exit(1 if bad else 0)
+PY
+
+# A: uninterrupted
+cp -r "$base" "$work/A"
+mmpsSolver -case "$work/A" > "$work/A/log.mmpsSolver" 2>&1 || fail "A: uninterrupted run failed"
+
+# B: stop at a write time, then restart
+cp -r "$base" "$work/B"
+set_entry "$work/B" endTime 0.1
+mmpsSolver -case "$work/B" > "$work/B/log.1" 2>&1 || fail "B: first leg failed"
+set_entry "$work/B" endTime 0.4
+set_entry "$work/B" startFrom latestTime
+mmpsSolver -case "$work/B" > "$work/B/log.2" 2>&1 || fail "B: restart failed"
+grep -q "restart at step" "$work/B/log.2" || fail "B: the restart did not read the run state"
+python3 "$work/compare.py" "$work/A" "$work/B" | sed 's/^/B against A: /'; [ "${PIPESTATUS[0]}" -eq 0 ] || fail "B differs from A"
+
+# C: SIGTERM part-way (after the first write), then restart
+cp -r "$base" "$work/C"
+mmpsSolver -case "$work/C" > "$work/C/log.1" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -f "$work/C/0.1/particles.vtu" ] && break; sleep 0.1; done
+sleep 0.3
+kill -TERM $pid; wait $pid; rc=$?
+[ $rc -eq 0 ] || fail "C: SIGTERM ended the run with exit code $rc, expected 0"
+grep -q "Stopped by SIGTERM" "$work/C/log.1" || fail "C: no 'Stopped by SIGTERM' in the log"
+stopped=$(ls "$work/C" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
+echo "C: stopped at t = $stopped"
+[ "$stopped" != "0.4" ] || fail "C: the run finished before the signal (the test needs a slower machine or a later signal)"
+set_entry "$work/C" startFrom latestTime
+mmpsSolver -case "$work/C" > "$work/C/log.2" 2>&1 || fail "C: restart failed"
+python3 "$work/compare.py" "$work/A" "$work/C" | sed 's/^/C against A: /'; [ "${PIPESTATUS[0]}" -eq 0 ] || fail "C differs from A"
+
+# D: stopAt writeNow, then an endTime cut, both edited while the solver runs
+cp -r "$base" "$work/D"
+mmpsSolver -case "$work/D" > "$work/D/log.1" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -f "$work/D/0.1/particles.vtu" ] && break; sleep 0.1; done
+set_entry "$work/D" stopAt writeNow
+wait $pid; rc=$?
+[ $rc -eq 0 ] || fail "D: stopAt writeNow ended with exit code $rc"
+grep -q "Stopped by stopAt: writeNow" "$work/D/log.1" || fail "D: the writeNow edit was not seen"
+[ -f "$work/D/0.4/particles.vtu" ] && fail "D: the run went on to endTime despite writeNow"
+set_entry "$work/D" stopAt endTime
+set_entry "$work/D" startFrom latestTime
+mmpsSolver -case "$work/D" > "$work/D/log.2" 2>&1 &
+pid=$!
+for _ in $(seq 600); do grep -q "kernel" "$work/D/log.2" 2>/dev/null && break; sleep 0.05; done
+set_entry "$work/D" endTime 0.25
+wait $pid || fail "D: the run with the endTime edit failed"
+grep -q "endTime 0.4 -> 0.25" "$work/D/log.2" || fail "D: the endTime edit was not logged"
+last=$(ls "$work/D" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
+[ "$last" = "0.25" ] || fail "D: the run ended at $last, expected the edited endTime 0.25"
+
+# E: an incomplete latest time directory is skipped with a message
+cp -r "$work/B" "$work/E"
+mkdir -p "$work/E/0.45/uniform"; : > "$work/E/0.45/particles.vtu.tmp"
+set_entry "$work/E" endTime 0.5
+mmpsSolver -case "$work/E" > "$work/E/log.3" 2>&1 || fail "E: restart beside an incomplete directory failed"
+grep -q "skipping the incomplete time directory 0.45/" "$work/E/log.3" || fail "E: the incomplete directory was not reported"
+grep -q "start    t = 0.4 " "$work/E/log.3" || fail "E: did not restart from 0.4"
+
+echo "$fails failures"
+[ $fails -eq 0 ]
