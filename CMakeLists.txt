@@ -14,6 +14,13 @@ if(MMPS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer builds (bench/fuzz.sh, clang only): the library is instrumented, the targets link the fuzzer.
+option(MMPS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(MMPS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -50,3 +57,6 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(MMPS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
