@@ -13,12 +13,15 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -104,9 +107,60 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
     if (ec) throw SolverError("cannot move '" + tmp + "' to '" + file + "': " + ec.message());
 }
 
+namespace {
+// VTK's XML reader trusts the structure of the file (an unknown DataArray type crashes it: found by
+// tests/fuzz/fuzzVtu), so the element tree is checked first with VTK's own parser.
+void checkVtuStructure(const std::string& file) {
+    auto bad = [&](const std::string& what) {
+        throw InputError(file, "", 0, what + "; not a particles.vtu of mmps (truncated or corrupt?)");
+    };
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(file.c_str());
+    parser->GlobalWarningDisplayOff();
+    if (!parser->Parse()) bad("not well-formed XML");
+    vtkXMLDataElement* root = parser->GetRootElement();
+    if (!root || !root->GetName() || std::string(root->GetName()) != "VTKFile") bad("no <VTKFile> root element");
+    const char* type = root->GetAttribute("type");
+    if (!type || std::string(type) != "UnstructuredGrid") bad("VTKFile type is not UnstructuredGrid");
+    vtkXMLDataElement* grid = root->FindNestedElementWithName("UnstructuredGrid");
+    if (!grid) bad("no <UnstructuredGrid> element");
+    if (grid->GetNumberOfNestedElements() < 1) bad("<UnstructuredGrid> holds no <Piece>");
+    static const std::set<std::string> types = {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64",
+                                                "UInt64", "Float32", "Float64", "String"};
+    static const std::set<std::string> formats = {"ascii", "binary", "appended"};
+    // Every DataArray: a known type and format, and a sane component count.
+    std::vector<vtkXMLDataElement*> stack = {root};
+    while (!stack.empty()) {
+        vtkXMLDataElement* e = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < e->GetNumberOfNestedElements(); ++k) stack.push_back(e->GetNestedElement(k));
+        if (!e->GetName() || std::string(e->GetName()) != "DataArray") continue;
+        const char* t = e->GetAttribute("type");
+        const char* f = e->GetAttribute("format");
+        const char* name = e->GetAttribute("Name");
+        const std::string label = std::string("DataArray '") + (name ? name : "?") + "'";
+        if (!t || !types.count(t)) bad(label + " has the unknown type '" + (t ? t : "") + "'");
+        if (f && !formats.count(f)) bad(label + " has the unknown format '" + f + "'");
+        int components = 1;
+        if (e->GetAttribute("NumberOfComponents") && (!e->GetScalarAttribute("NumberOfComponents", components) ||
+                                                      components < 1 || components > 64))
+            bad(label + " has a bad NumberOfComponents");
+    }
+    for (int k = 0; k < grid->GetNumberOfNestedElements(); ++k) {
+        vtkXMLDataElement* piece = grid->GetNestedElement(k);
+        if (!piece->GetName() || std::string(piece->GetName()) != "Piece") continue;
+        vtkIdType points = -1, cells = -1;
+        if (!piece->GetScalarAttribute("NumberOfPoints", points) || points < 0) bad("a <Piece> without a valid NumberOfPoints");
+        if (!piece->GetScalarAttribute("NumberOfCells", cells) || cells < 0) bad("a <Piece> without a valid NumberOfCells");
+        if (!piece->FindNestedElementWithName("Points")) bad("a <Piece> without <Points>");
+    }
+}
+} // namespace
+
 template <int D>
 ParticleSet<D> readParticles(const std::string& file, double* time) {
     if (!fs::exists(file)) throw InputError(file, "", 0, "file not found; run mmpsGenerate first");
+    checkVtuStructure(file);
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(file.c_str());
     reader->GlobalWarningDisplayOff();

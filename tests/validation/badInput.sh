@@ -114,5 +114,8 @@ expect_case mmpsSolver phaseIndexOutOfRange 0/particles.vtu "phases" 'python3 -c
 import meshio, numpy as np
 m = meshio.read(\"0/particles.vtu\"); m.point_data[\"phase\"] = np.where(m.point_data[\"kind\"] == 0, 3, m.point_data[\"phase\"]).astype(np.int32)
 meshio.write(\"0/particles.vtu\", m)"'
+# fuzzing findings (tests/fuzz): an unknown DataArray type crashed VTK's reader; a NUL byte split the message
+expect_case mmpsSolver vtuUnknownType 0/particles.vtu "unknown type 'Float45'" 'sed -i "s/type=\"Float64\" Name=\"TimeValue\"/type=\"Float45\" Name=\"TimeValue\"/" 0/particles.vtu'
+expect mmpsSolver controlCharacter constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\0377\0000\n' "YAML syntax error"
 echo "$fails failures"
 [ $fails -eq 0 ]
