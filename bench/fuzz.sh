@@ -25,8 +25,11 @@ for t in $targets; do
   name="${t#fuzz}"; name="$(echo "${name:0:1}" | tr A-Z a-z)${name:1}"
   corpus="$root/tests/fuzz/corpus/$name"; found="$(mktemp -d)"
   echo "== $t: $seconds s from $(ls "$corpus" | wc -l) seeds"
+  # VTK's XML reader leaks a few arrays on some malformed files (inside libvtkIOXML, not in mmps): leak checks
+  # are off for the VTU target so that the fuzzer goes on looking for crashes.
+  extra=(); [ "$t" = fuzzVtu ] && extra=(-detect_leaks=0)
   set +e
-  "$build/bin/$t" "$found" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
+  "$build/bin/$t" "$found" "$corpus" "${extra[@]}" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
      -artifact_prefix="$results/$t-" -print_final_stats=1 2>&1 | tail -n 25 | tee "$results/$t.log"
   rc=${PIPESTATUS[0]}
   set -e

@@ -5,7 +5,9 @@ add_library(mmpsLib
   neighbours/CellGrid.cpp
   output/ParticleIO.cpp
   output/RunState.cpp
+  output/CsvFile.cpp
   postProcessing/BubbleAnalysis.cpp
+  postProcessing/FieldAnalysis.cpp
   postProcessing/FunctionObjects.cpp
   preprocessing/ParticleGenerator.cpp
   pressure/PressurePoisson.cpp

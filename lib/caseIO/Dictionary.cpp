@@ -68,11 +68,20 @@ DictEntry DictEntry::operator[](std::size_t i) const {
     return DictEntry(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
 }
 
+// A key must be a plain name: YAML also allows a list or a map as key ("? [a, b]: 1"), which no dictionary uses
+// (found by tests/fuzz/fuzzDictionary).
+std::string DictEntry::keyName(const YAML::Node& key) const {
+    if (!key.IsScalar())
+        throw InputError(file_, path_, key.Mark().line >= 0 ? key.Mark().line + 1 : 0,
+                         "a key must be a plain name, not a list or a dictionary");
+    return key.Scalar();
+}
+
 std::vector<std::pair<std::string, DictEntry>> DictEntry::entries() const {
     requireMap();
     std::vector<std::pair<std::string, DictEntry>> out;
     for (const auto& kv : node_) {
-        const std::string k = kv.first.as<std::string>();
+        const std::string k = keyName(kv.first);
         out.emplace_back(k, DictEntry(kv.second, file_, child(k)));
     }
     return out;
@@ -150,7 +159,7 @@ std::string DictEntry::getChoice(const std::string& key, const std::string& def,
 void DictEntry::allowKeys(const std::vector<std::string>& allowed) const {
     requireMap();
     for (const auto& kv : node_) {
-        const std::string k = kv.first.as<std::string>();
+        const std::string k = keyName(kv.first);
         if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
         std::string best;
         int bestD = 1 << 30;

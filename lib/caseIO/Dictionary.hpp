@@ -59,6 +59,7 @@ public:
     [[noreturn]] void fail(const std::string& expected) const;
 
 private:
+    std::string keyName(const YAML::Node& key) const;
     std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
     YAML::Node node_;
     std::string file_;

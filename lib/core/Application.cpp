@@ -4,6 +4,7 @@
 #include "core/Version.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -44,6 +45,35 @@ Arguments::Arguments(int argc, char** argv, const std::vector<std::string>& opti
 std::string Arguments::get(const std::string& flag, const std::string& def) const {
     const auto it = values_.find(flag);
     return it == values_.end() ? def : it->second;
+}
+
+double Arguments::number(const std::string& flag, double def, bool positive) const {
+    if (!has(flag)) return def;
+    const std::string text = get(flag);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || (positive && !(v > 0)))
+        throw InputError("option " + flag + ": '" + text + "' is not a" + (positive ? " positive" : "") + " number");
+    return v;
+}
+
+std::vector<double> Arguments::numbers(const std::string& flag) const {
+    std::vector<double> out;
+    if (!has(flag)) return out;
+    std::string text = get(flag);
+    for (char& c : text)
+        if (c == ',' || c == ';') c = ' ';
+    const char* p = text.c_str();
+    while (*p) {
+        while (*p == ' ') ++p;
+        if (!*p) break;
+        char* end = nullptr;
+        const double v = std::strtod(p, &end);
+        if (end == p || !std::isfinite(v)) throw InputError("option " + flag + ": '" + get(flag) + "' is not a list of numbers");
+        out.push_back(v);
+        p = end;
+    }
+    return out;
 }
 
 void printHeader(const std::string& app, const std::string& caseDir) {

@@ -16,6 +16,10 @@ public:
     bool has(const std::string& flag) const { return values_.count(flag) > 0; }
     const std::vector<std::string>& positional() const { return positional_; }
     std::string caseDir() const { return get("-case", "."); }
+    // The value of a numeric option (def when absent); not a number, or not > 0 when `positive`, is an error.
+    double number(const std::string& flag, double def, bool positive = true) const;
+    // A list of numbers "a,b,c" (or "a b c"); empty when absent.
+    std::vector<double> numbers(const std::string& flag) const;
 
 private:
     std::map<std::string, std::string> values_;

@@ -40,7 +40,7 @@ int dispersedPhase(const PhysicalProperties& phys, const std::string& name, cons
     }
     int lightest = 0;
     for (std::size_t k = 1; k < phys.phases.size(); ++k)
-        if (phys.phases[k].rho < phys.phases[lightest].rho) lightest = int(k);
+        if (phys.phases[k].rho <= phys.phases[lightest].rho) lightest = int(k);  // ties: the later listed
     return lightest;
 }
 

@@ -39,7 +39,8 @@ const char* bubblesCsvHeader();
 // One CSV row per bubble at time t, in that header's columns.
 template <int D>
 std::string bubblesCsvRows(double t, const std::vector<Bubble<D>>& bubbles);
-// The dispersed phase: the one named, or the lightest. An unknown name is an InputError naming `where`.
+// The dispersed phase: the one named, or the lightest (of equal densities the later listed: templates list the
+// continuous phase first). An unknown name is an InputError naming `where`.
 int dispersedPhase(const PhysicalProperties& phys, const std::string& name, const std::string& where);
 // The unit vector against gravity (y when there is no gravity).
 template <int D>

@@ -20,21 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double positiveOption(const Arguments& args, const std::string& flag, double def) {
-    if (!args.has(flag)) return def;
-    char* end = nullptr;
-    const std::string text = args.get(flag);
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(v > 0)) throw InputError("option " + flag + ": '" + text + "' is not a positive number");
-    return v;
-}
-
 template <int D>
 int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, double l0) {
     BubbleSettings s;
     s.phase = dispersedPhase(phys, args.get("-phase"), "option -phase");
-    s.linkDistance = positiveOption(args, "-linkDistance", s.linkDistance);
-    s.smoothingRadius = positiveOption(args, "-smoothingRadius", s.smoothingRadius);
+    s.linkDistance = args.number("-linkDistance", s.linkDistance);
+    s.smoothingRadius = args.number("-smoothingRadius", s.smoothingRadius);
     const Vec<D> up = upwardDirection<D>(phys);
     std::printf("  phase    %s (index %d), link distance %g l0, phase-field radius %g l0, l0 = %g\n",
                 phys.phases[s.phase].name.c_str(), s.phase, s.linkDistance, s.smoothingRadius, l0);

@@ -1,0 +1,60 @@
+// Post-processing of particle fields: pressure jumps across bubbles and droplets (mmpsPressureJump), kernel-
+// interpolated samples (mmpsSample), mechanical energy and the dissipation rate of Eq. (27) (mmpsEnergy), and the
+// horizontally averaged density profile (mmpsDensityProfile). Each works on one ParticleSet, for the utilities
+// and function objects alike.
+#pragma once
+#include "caseIO/CaseSettings.hpp"
+#include "particles/ParticleSet.hpp"
+#include "postProcessing/BubbleAnalysis.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mmps {
+
+// The pressure jump across one bubble or droplet. p_inside: mean pressure of its particles farther than
+// band l0 from every particle of another phase or kind (walls); p_outside: the same for the particles of the
+// other fluid phases in the shell R + band l0 < |x - centroid| <= 2 R + band l0 (R the equivalent radius),
+// which averages out a hydrostatic gradient. theory: Laplace, sigma/R (2D) or 2 sigma/R (3D), with R from the
+// bubble's measured volume and sigma of the pair (bubble phase, most common phase of the shell).
+struct PressureJump {
+    int bubble = -1;
+    double radius = 0, pInside = 0, pOutside = 0, jump = 0, theory = 0;
+    int inside = 0, outside = 0;  // particles averaged (0: NaN mean)
+};
+template <int D>
+std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vector<Bubble<D>>& bubbles,
+                                        const PhysicalProperties& phys, int phase, double l0, double band);
+
+// Fields at points, interpolated from the fluid particles with the MPS kernel of Eq. (9) (a Shepard mean,
+// sum w f / sum w, within radius re): NaN where no fluid particle is within re.
+// Fields: pressure, u, v(, w), density (the phase density), and alpha.<phase> (the volume fraction of a phase).
+template <int D>
+struct SampledFields {
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> values;  // values[point][field]
+};
+template <int D>
+SampledFields<D> sampleFields(const ParticleSet<D>& ps, const PhysicalProperties& phys, const std::vector<Vec<D>>& points,
+                              double re);
+
+// Mechanical energy of the fluid, m_i = rho_phase l0^D: kinetic sum m |u|^2 / 2, potential sum m |g| h with h the
+// height along -g above the domain's lower side. lowest: the phases perfectly separated and at rest, stacked by
+// density across the domain's section from the bottom, their volumes N_k l0^D (paper Eq. 27, E_lowest).
+struct MechanicalEnergy {
+    double kinetic = 0, potential = 0, total = 0, lowest = 0;
+};
+template <int D>
+MechanicalEnergy mechanicalEnergy(const ParticleSet<D>& ps, const PhysicalProperties& phys, const GenerateSettings& g);
+
+// Mean phase density of the fluid particles in horizontal slabs of width `bin` along -g from the domain's lower
+// side, and the fully separated profile (the stacking of mechanicalEnergy's lowest state) at the same heights.
+struct DensityProfile {
+    std::vector<double> height, density, separated;
+    std::vector<int> particles;
+};
+template <int D>
+DensityProfile densityProfile(const ParticleSet<D>& ps, const PhysicalProperties& phys, const GenerateSettings& g,
+                              double bin);
+
+} // namespace mmps

@@ -1,0 +1,50 @@
+// mmpsEnergy: kinetic, potential and mechanical energy of the fluid per written time, and the energy dissipation
+// rate of the paper's Eq. (27), R_ED = (E_M - E_0) / (E_0 - E_lowest) in per cent, with E_lowest the phases
+// perfectly separated and at rest (lib/postProcessing/FieldAnalysis.hpp). E_0 is the first selected time.
+// Writes postProcessing/energy.csv: time,kinetic,potential,mechanical,lowest,dissipation_rate_percent.
+#include "caseIO/CaseSettings.hpp"
+#include "core/Application.hpp"
+#include "output/CsvFile.hpp"
+#include "output/ParticleIO.hpp"
+#include "postProcessing/FieldAnalysis.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+using namespace mmps;
+namespace fs = std::filesystem;
+
+template <int D>
+int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, const GenerateSettings& g) {
+    std::ostringstream rows;
+    rows.precision(12);
+    double e0 = NAN;
+    const auto times = selectTimes(caseDir, args.get("-time"));
+    for (const auto& [name, t] : times) {
+        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        const MechanicalEnergy e = mechanicalEnergy<D>(ps, phys, g);
+        if (std::isnan(e0)) e0 = e.total;
+        const double rate = e0 - e.lowest != 0 ? 100 * (e.total - e0) / (e0 - e.lowest) : 0.0;  // Eq. (27)
+        rows << t << ',' << e.kinetic << ',' << e.potential << ',' << e.total << ',' << e.lowest << ',' << rate << '\n';
+        std::printf("  t = %-10s E_k %.6g, E_p %.6g, E_M %.6g, E_lowest %.6g, R_ED %+.3f %%\n", name.c_str(), e.kinetic,
+                    e.potential, e.total, e.lowest, rate);
+    }
+    const std::string file = writePostProcessingCsv(caseDir, "energy",
+                                                    "time,kinetic,potential,mechanical,lowest,dissipation_rate_percent", rows.str());
+    std::printf("  wrote %s (%zu times; energies per unit depth in 2D)\n", file.c_str(), times.size());
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return runApplication("mmpsEnergy", [&] {
+        Arguments args(argc, argv, {"-case", "-time"}, {}, "[-case DIR] [-time latestTime|t1,t2|a:b]");
+        const std::string caseDir = args.caseDir();
+        printHeader("mmpsEnergy", caseDir);
+        const int dim = readDimension(caseDir);
+        const PhysicalProperties phys = readPhysicalProperties(caseDir, dim);
+        const GenerateSettings gen = readGenerateDict(caseDir, &phys);
+        return dim == 2 ? run<2>(caseDir, args, phys, gen) : run<3>(caseDir, args, phys, gen);
+    });
+}

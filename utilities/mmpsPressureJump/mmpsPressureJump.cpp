@@ -1,0 +1,58 @@
+// mmpsPressureJump: the pressure jump across every bubble or droplet of the dispersed phase, against Laplace's
+// law with its measured radius (lib/postProcessing/FieldAnalysis.hpp gives the definitions).
+// Writes postProcessing/pressureJump.csv: time,p_inside,p_outside,jump,theory,bubble,radius,inside,outside.
+#include "caseIO/CaseSettings.hpp"
+#include "core/Application.hpp"
+#include "output/CsvFile.hpp"
+#include "output/ParticleIO.hpp"
+#include "postProcessing/FieldAnalysis.hpp"
+#include "postProcessing/FunctionObjects.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+using namespace mmps;
+namespace fs = std::filesystem;
+
+template <int D>
+int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, double l0) {
+    BubbleSettings s;
+    s.phase = dispersedPhase(phys, args.get("-phase"), "option -phase");
+    s.linkDistance = args.number("-linkDistance", s.linkDistance);
+    const double band = args.number("-band", 4.0);
+    std::printf("  phase    %s, band %g l0 (pressures averaged farther than it from the interface and walls)\n",
+                phys.phases[s.phase].name.c_str(), band);
+    std::ostringstream rows;
+    rows.precision(10);
+    BubbleTracker<D> tracker;
+    const auto times = selectTimes(caseDir, args.get("-time"));
+    for (const auto& [name, t] : times) {
+        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        auto bubbles = findBubbles<D>(ps, l0, upwardDirection<D>(phys), s);
+        tracker.assign(bubbles);
+        for (const PressureJump& j : pressureJumps<D>(ps, bubbles, phys, s.phase, l0, band)) {
+            rows << t << ',' << j.pInside << ',' << j.pOutside << ',' << j.jump << ',' << j.theory << ',' << j.bubble << ','
+                 << j.radius << ',' << j.inside << ',' << j.outside << '\n';
+            std::printf("  t = %-10s bubble %d: R = %.5g, jump %.6g against Laplace %.6g (%+.2f %%)\n", name.c_str(), j.bubble,
+                        j.radius, j.jump, j.theory, j.theory != 0 ? 100 * (j.jump / j.theory - 1) : 0.0);
+        }
+    }
+    const std::string file = writePostProcessingCsv(caseDir, "pressureJump",
+                                                    "time,p_inside,p_outside,jump,theory,bubble,radius,inside,outside", rows.str());
+    std::printf("  wrote %s (%zu times)\n", file.c_str(), times.size());
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return runApplication("mmpsPressureJump", [&] {
+        const std::string usage = "[-case DIR] [-time latestTime|t1,t2|a:b] [-phase NAME] [-band B/l0 (4)] [-linkDistance L/l0 (1.5)]";
+        Arguments args(argc, argv, {"-case", "-time", "-phase", "-band", "-linkDistance"}, {}, usage);
+        const std::string caseDir = args.caseDir();
+        printHeader("mmpsPressureJump", caseDir);
+        const int dim = readDimension(caseDir);
+        const PhysicalProperties phys = readPhysicalProperties(caseDir, dim);
+        const GenerateSettings gen = readGenerateDict(caseDir, &phys);
+        return dim == 2 ? run<2>(caseDir, args, phys, gen.spacing) : run<3>(caseDir, args, phys, gen.spacing);
+    });
+}
