@@ -89,7 +89,10 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
     for (const Bubble<D>& b : bubbles) {
         PressureJump r;
         r.bubble = b.label;
-        r.radius = D == 2 ? std::sqrt(b.volume / M_PI) : std::cbrt(3 * b.volume / (4 * M_PI));
+        // R from the volume the particles carry, N l0^D (the reference's definition; the smoothed contour's
+        // area runs about 2 % larger at R = 9 l0).
+        const double volume = b.particles * std::pow(l0, D);
+        r.radius = D == 2 ? std::sqrt(volume / M_PI) : std::cbrt(3 * volume / (4 * M_PI));
         double in = 0, outside = 0;
         for (std::int64_t id : b.ids) {
             const int i = index.at(id);

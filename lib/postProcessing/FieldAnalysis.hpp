@@ -15,8 +15,10 @@ namespace mmps {
 // The pressure jump across one bubble or droplet. p_inside: mean pressure of its particles farther than
 // band l0 from every particle of another phase or kind (walls); p_outside: the same for the particles of the
 // other fluid phases in the shell R + band l0 < |x - centroid| <= 2 R + band l0 (R the equivalent radius),
-// which averages out a hydrostatic gradient. theory: Laplace, sigma/R (2D) or 2 sigma/R (3D), with R from the
-// bubble's measured volume and sigma of the pair (bubble phase, most common phase of the shell).
+// which averages out a hydrostatic gradient. theory: Laplace, sigma/R (2D) or 2 sigma/R (3D), with R the radius
+// of the volume its particles carry (N l0^D) and sigma of the pair (bubble phase, most common phase of the shell).
+// Meaningful for bubbles and droplets near rest: around a rising bubble the shell also averages the dynamic
+// pressure of the flow.
 struct PressureJump {
     int bubble = -1;
     double radius = 0, pInside = 0, pOutside = 0, jump = 0, theory = 0;

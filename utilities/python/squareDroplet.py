@@ -7,16 +7,10 @@ comes from its volume, A = (number of droplet fluid particles) l0^D with l0 the 
 fluid lattice at the first written time: R = sqrt(A/pi) in 2D, R = (3A/(4 pi))^(1/3) in 3D. Laplace's law gives the
 pressure jump across the interface, sigma/R in 2D and 2 sigma/R in 3D.
 
-Pressures are averaged away from the interface and the walls, where MPS pressure is smooth: p_inside is the mean
-pressure of the droplet fluid particles whose distance to the nearest fluid particle of another phase exceeds
-band*l0; p_outside that of the surrounding fluid particles whose distance to the nearest droplet fluid particle
-exceeds band*l0 and which lie farther than band*l0 from every face of the box (the bounding box of the wall
-particles; of all particles when there are none). An empty selection gives NaN (and a warning), which fails the
-result's check.
+The pressure jump is mmpsPressureJump's (postProcessing/pressureJump.csv, bubble 0 = the droplet; run it first):
+inside and outside means away from the interface, theory from the radius of the droplet's measured area or volume.
 
 Writes, all under postProcessing/:
- - pressureJump.csv: time,p_inside,p_outside,jump,theory,max_speed, one row per written time; jump = p_inside -
-   p_outside, theory the Laplace jump with R at that time, max_speed the largest fluid speed at that time;
  - pressureProfile.csv: x,p,theory_inside,theory_outside at the last time for the fluid particles within 0.6 l0 of
    the box's horizontal centre line (y = box centre; in 3D also z = box centre), sorted by x, with theory_inside =
    p_outside + theory and theory_outside = p_outside (last-time values); pressureProfile.png plots them, the
@@ -30,10 +24,10 @@ Writes, all under postProcessing/:
    l0/2 by a Gaussian-weighted Shepard average (weight exp(-r^2/l0^2), cut off at 3 l0) of the fluid particles.
 Judging the rows is the ctest script's task (checkValidation.py), so this exits 0 whenever the data could be read.
 
-Usage: squareDroplet.py -case DIR -sigma 1 [-droplet-phase 1] [-pictures 0,0.07,0.2,1] [-band 4]
+Usage: squareDroplet.py -case DIR -sigma 1 [-droplet-phase 1] [-pictures 0,0.07,0.2,1]
 """
 import argparse
-import itertools
+import csv
 import math
 import os
 import sys
@@ -41,62 +35,6 @@ import sys
 import numpy as np
 
 import mmpsPost as mp
-
-MAX_PAIRS = 2_000_000  # particle pairs held at once by nearest_distance (a few hundred MB in 3D)
-
-
-# ---------------------------------------------------------------------------------------------------------- geometry
-def _nearest_brute(a, b, chunk_bytes=64 << 20):
-    """Distance from each point of a to the nearest point of b, by brute force in chunks of a."""
-    out = np.empty(len(a))
-    rows = max(1, chunk_bytes // (8 * max(1, len(b)) * (a.shape[1] + 1)))
-    for s in range(0, len(a), rows):
-        d2 = np.sum((a[s:s + rows, None, :] - b[None, :, :]) ** 2, axis=2)
-        out[s:s + rows] = np.sqrt(d2.min(axis=1))
-    return out
-
-
-def nearest_distance(a, b, cutoff):
-    """Distance from each point of a (n,D) to the nearest point of b (m,D). Exact where it is <= cutoff; where no
-    point of b lies within cutoff the result is > cutoff (inf when b has no point in the neighbouring cells).
-
-    A cell list of cell size cutoff, processed in chunks of at most MAX_PAIRS candidate pairs: only points of a
-    with points of b in their 3^D neighbouring cells cost anything, so far from the interface it is free."""
-    out2 = np.full(len(a), np.inf)
-    if len(a) == 0 or len(b) == 0:
-        return np.sqrt(out2)
-    dim = a.shape[1]
-    origin = np.minimum(a.min(axis=0), b.min(axis=0))
-    ca = np.floor((a - origin) / cutoff).astype(np.int64) + 1  # +1: the offset -1 stays >= 0
-    cb = np.floor((b - origin) / cutoff).astype(np.int64) + 1
-    n = np.maximum(ca.max(axis=0), cb.max(axis=0)) + 2
-    if math.prod(int(k) for k in n) > 2 ** 62:  # scattered particles: cell keys would overflow
-        return _nearest_brute(a, b)
-    strides = np.cumprod(np.concatenate(([1], n[:0:-1])))[::-1]  # row-major strides of the cell grid
-    key_b = cb @ strides
-    order = np.argsort(key_b, kind="stable")
-    key_b, bs = key_b[order], b[order]
-    key_a = ca @ strides
-    for off in itertools.product((-1, 0, 1), repeat=dim):
-        k = key_a + np.asarray(off) @ strides
-        lo = np.searchsorted(key_b, k, side="left")
-        cnt = np.searchsorted(key_b, k, side="right") - lo
-        idx = np.nonzero(cnt)[0]
-        if len(idx) == 0:
-            continue
-        csum = np.cumsum(cnt[idx])
-        start = 0
-        while start < len(idx):
-            before = csum[start - 1] if start else 0
-            end = max(start + 1, int(np.searchsorted(csum, before + MAX_PAIRS, side="right")))
-            sel, c = idx[start:end], cnt[idx[start:end]]
-            first = np.cumsum(c) - c  # where each point's candidates start in the pair list
-            bi = np.repeat(lo[sel] - first, c) + np.arange(int(c.sum()))
-            d2 = np.sum((np.repeat(a[sel], c, axis=0) - bs[bi]) ** 2, axis=1)
-            out2[sel] = np.minimum(out2[sel], np.minimum.reduceat(d2, first))
-            start = end
-    return np.sqrt(out2)
-
 
 def box_of(d):
     """(lo, hi, source) of the box: the bounding box of the wall particles, else of all particles."""
@@ -113,39 +51,10 @@ def equivalent_radius(n_droplet, l0, dim):
     return math.sqrt(vol / math.pi) if dim == 2 else (3 * vol / (4 * math.pi)) ** (1 / 3)
 
 
-def laplace_jump(sigma, radius, dim):
-    """Laplace pressure jump: sigma/R in 2D, 2 sigma/R in 3D (NaN for R = 0)."""
-    if radius <= 0:
-        return float("nan")
-    return (1 if dim == 2 else 2) * sigma / radius
-
-
-def _mean(values, what, t):
-    if len(values) == 0:
-        print(f"warning: t = {t:g}: no {what} particle farther than the band from the interface"
-              f"{' and the walls' if what == 'surrounding' else ''}; lower -band", file=sys.stderr)
-        return float("nan")
-    return float(np.mean(values))
-
-
-def pressure_jump(d, droplet_phase, l0, dim, band, box):
-    """(p_inside, p_outside, n_droplet, max_speed) of one time (see the module docstring)."""
-    fl = d["kind"] == mp.KIND_FLUID
-    x, ph, pr = d["points"][fl, :dim], d["phase"][fl], d["pressure"][fl]
-    speed = np.linalg.norm(d["velocity"][fl], axis=1)
-    max_speed = float(np.max(speed)) if len(speed) else float("nan")  # np.max: NaN propagates
-    drop = ph == droplet_phase
-    n_drop = int(np.count_nonzero(drop))
-    if not np.isfinite(x).all():  # a broken run: no distance can be trusted
-        return float("nan"), float("nan"), n_drop, max_speed
-    cut = band * l0
-    xin, xout = x[drop], x[~drop]
-    far_in = nearest_distance(xin, xout, cut) > cut
-    far_out = nearest_distance(xout, xin, cut) > cut
-    lo, hi = box[0][:dim], box[1][:dim]
-    far_out &= np.all((xout - lo > cut) & (hi - xout > cut), axis=1)
-    return _mean(pr[drop][far_in], "droplet", d["time"]), _mean(pr[~drop][far_out], "surrounding", d["time"]), \
-        n_drop, max_speed
+def max_speed(d):
+    """Largest fluid speed (NaN propagates: a broken run shows as NaN)."""
+    speed = np.linalg.norm(d["velocity"][d["kind"] == mp.KIND_FLUID], axis=1)
+    return float(np.max(speed)) if len(speed) else float("nan")
 
 
 def circularity(d, droplet_phase, l0, n_drop):
@@ -266,11 +175,7 @@ def main():
     p.add_argument("-droplet-phase", type=int, default=1, help="phase index of the droplet (default 1)")
     p.add_argument("-pictures", default="0,0.07,0.2,1",
                    help="times of the droplet pictures, comma-separated; nearest written time (default 0,0.07,0.2,1)")
-    p.add_argument("-band", type=float, default=4.0,
-                   help="pressures averaged farther than band*l0 from the interface and walls (default 4)")
     a = p.parse_args()
-    if not a.band > 0:
-        raise mp.PostError(f"-band {a.band}: a positive number expected")
     if not a.sigma >= 0:
         raise mp.PostError(f"-sigma {a.sigma}: a non-negative number expected")
     pictures = parse_times(a.pictures)
@@ -282,6 +187,14 @@ def main():
         i = int(np.argmin([abs(t - tp) for t, _ in times]))
         wanted[i] = True
 
+    # The jump itself is mmpsPressureJump's (lib/postProcessing/FieldAnalysis): bubble 0 is the droplet.
+    jump_file = os.path.join(out_dir, "pressureJump.csv")
+    if not os.path.exists(jump_file):
+        raise mp.PostError(f"{jump_file} not found; run mmpsPressureJump -case {a.case} -phase <droplet> first")
+    jumps = {}
+    for r in csv.DictReader(open(jump_file)):
+        if int(r["bubble"]) == 0:
+            jumps[float(r["time"])] = tuple(float(r[k]) for k in ("p_inside", "p_outside", "jump", "theory"))
     rows, last, geo = [], None, None
     for i, (t, name) in enumerate(times):
         d, src = mp.read_time(a.case, name), os.path.join(a.case, name, "particles.vtu")
@@ -303,17 +216,17 @@ def main():
             n0 = int(np.count_nonzero(d["phase"][fl] == a.droplet_phase))
             print(f"{dim}D, l0 = {l0:.6g}, box {np.array2string(box[0][:dim], precision=4)} .. "
                   f"{np.array2string(box[1][:dim], precision=4)} (from {box[2]}), {n0} droplet particles, "
-                  f"R = {equivalent_radius(n0, l0, dim):.6g}, band {a.band:g} l0")
-        p_in, p_out, n_drop, umax = pressure_jump(d, a.droplet_phase, l0, dim, a.band, box)
-        theory = laplace_jump(a.sigma, equivalent_radius(n_drop, l0, dim), dim)
-        rows.append((t, p_in, p_out, p_in - p_out, theory, umax))
+                  f"R = {equivalent_radius(n0, l0, dim):.6g}")
+        umax = max_speed(d)
+        if t not in jumps:
+            raise mp.PostError(f"{jump_file}: no row for t = {t:g} (bubble 0); run mmpsPressureJump -case {a.case}")
+        p_in, p_out, jump, theory = jumps[t]
+        rows.append((t, p_in, p_out, jump, theory, umax))
         if i in wanted:
             os.makedirs(out_dir, exist_ok=True)
             plot_droplet(os.path.join(out_dir, f"droplet_{t:.6g}.png"), d, t, a.droplet_phase, l0, dim, box)
         last = d
-    mp.write_csv(os.path.join(out_dir, "pressureJump.csv"),
-                 ("time", "p_inside", "p_outside", "jump", "theory", "max_speed"), rows)
-    print(f"written {os.path.join(out_dir, 'pressureJump.csv')} ({len(rows)} times)")
+    print(f"pressure jumps from {jump_file} ({len(rows)} times)")
 
     # pressure along the centre line at the last time
     t_end, p_in, p_out, jump, theory, umax = rows[-1]
