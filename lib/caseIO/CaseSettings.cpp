@@ -268,7 +268,7 @@ int readDimension(const std::string& caseDir) {
 ControlSettings readControlDict(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/controlDict");
     d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "backend", "threads",
-                 "logInterval", "functions", "startFrom", "startTime", "stopAt", "maxSpeedRatio"});
+                 "logInterval", "functions", "startFrom", "startTime", "stopAt", "maxSpeedRatio", "writeFields"});
     ControlSettings c;
     c.endTime = nonNegative(d, "endTime");
     c.deltaT = positive(d, "deltaT");
@@ -291,6 +291,11 @@ ControlSettings readControlDict(const std::string& caseDir) {
         d.at("startTime").fail("startTime is only read with startFrom: startTime; remove it or set startFrom: startTime");
     }
     c.stopAt = d.getChoice("stopAt", c.stopAt, {"endTime", "writeNow"});
+    if (d.has("writeFields")) {
+        const DictEntry w = d.at("writeFields");
+        if (!w.isSequence()) w.fail("expected a list of field names, e.g. [vorticity]");
+        for (std::size_t k = 0; k < w.size(); ++k) c.writeFields.push_back(w[k].asChoice({"vorticity"}));
+    }
     c.maxSpeedRatio = d.get("maxSpeedRatio", c.maxSpeedRatio);
     if (!(c.maxSpeedRatio == 0 || c.maxSpeedRatio >= 1)) d.at("maxSpeedRatio").fail("expected 0 (no speed guard) or a number >= 1");
     if (d.has("functions")) {

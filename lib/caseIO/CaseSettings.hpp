@@ -40,6 +40,8 @@ struct ControlSettings {
     // Divergence guard: the run ends (last good and failing states written) when |u|max exceeds maxSpeedRatio
     // times the physical speed bound sqrt(2 dP / rho_max); 0 switches the guard off.
     double maxSpeedRatio = 10;
+    // Extra point fields in T/particles.vtu on request: vorticity (2D: the z component; 3D: vorticityX/Y/Z).
+    std::vector<std::string> writeFields;
 };
 
 // system/mpsSchemes

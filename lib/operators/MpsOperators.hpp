@@ -42,6 +42,26 @@ MMPS_HD double divergence(int i, const ParticleView<D>& p, const Vec<D>* phi, do
     return s * (double(D) / n0);
 }
 
+// Vorticity by the gradient model of Eq. (5): <curl u>_i = D/n0 sum r_ij x (u_j - u_i) / |r_ij|^2 W.
+// In 2D only the z component is nonzero. Exact for linear velocity fields on the full lattice.
+template <int D, class Include>
+MMPS_HD Vec<3> curl(int i, const ParticleView<D>& p, const Vec<D>* u, double re, double n0, Include include) {
+    Vec<3> c = Vec<3>::zero();
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
+        if (j == i || !include(j) || r <= 0) return;
+        const Vec<D> du = u[j] - u[i];
+        const double w = kernelWeight(r, re) / (r * r);
+        if constexpr (D == 2) {
+            c[2] += (d[0] * du[1] - d[1] * du[0]) * w;
+        } else {
+            c[0] += (d[1] * du[2] - d[2] * du[1]) * w;
+            c[1] += (d[2] * du[0] - d[0] * du[2]) * w;
+            c[2] += (d[0] * du[1] - d[1] * du[0]) * w;
+        }
+    });
+    return c * (double(D) / n0);
+}
+
 // Eq. (7): <lap phi>_i = 2D/(n0 lambda) sum (phi_j - phi_i) W.
 template <int D, class Include>
 MMPS_HD double laplacian(int i, const ParticleView<D>& p, const double* phi, double re, double n0, double lambda,

@@ -454,6 +454,23 @@ void SemiImplicitSolver<D>::write() const {
     if (surface_.size() == ps_.size() && models_.freeSurface) extra["freeSurface"] = &surface;
     if (models_.densitySmoothing) extra["density"] = &rho_;
     if (models_.surfaceTension && curvature_.kappa.size() == ps_.size()) extra["curvature"] = &curvature_.kappa;
+    std::vector<std::vector<double>> vorticity;
+    for (const std::string& f : s_.control.writeFields)
+        if (f == "vorticity") {
+            // The grid holds the current positions: monitorStability rebuilt it after the step.
+            const ParticleView<D> v = view(ps_.velocity);
+            const int n = int(ps_.size());
+            const int components = D == 2 ? 1 : 3;
+            vorticity.assign(components, std::vector<double>(n, 0.0));
+            const double re = c_.reG, n0 = c_.n0G;
+            cpu::forEachParticle(n, [&](int i) {
+                if (v.kind[i] != fluidKind) return;
+                const Vec<3> w = curl(i, v, v.velocity, re, n0, [&](int j) { return v.kind[j] != dummyKind; });
+                for (int k = 0; k < components; ++k) vorticity[k][i] = w[D == 2 ? 2 : k];
+            });
+            if (D == 2) extra["vorticity"] = &vorticity[0];
+            else extra["vorticityX"] = &vorticity[0], extra["vorticityY"] = &vorticity[1], extra["vorticityZ"] = &vorticity[2];
+        }
     writeParticles<D>((dir / "particles.vtu").string(), ps_, time_, extra);
     writePvd(s_.caseDir);
 }

@@ -115,3 +115,26 @@ TEMPLATE_TEST_CASE_SIG("cell-grid neighbour search equals brute force", "[unit][
     CHECK(pairsGrid == pairsBrute);
     CHECK(mismatches == 0);
 }
+
+TEMPLATE_TEST_CASE_SIG("vorticity (curl by the gradient model of Eq. 5) of a rigid rotation is twice its rate", "[unit][operators]",
+                       ((int D), D), 2, 3) {
+    const double l0 = 0.1, re = 2.1 * l0;
+    Lattice<D> lat(D == 2 ? 11 : 7, l0, re, 0.0);
+    const LatticeConstants kc = latticeConstants(D, l0, re);
+    // u = Omega x r with Omega along z (and a second rate about x in 3D): curl u = 2 Omega.
+    const double wz = 1.7, wx = D == 3 ? -0.6 : 0.0;
+    std::vector<Vec<D>> u(lat.x.size());
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        const Vec<D>& x = lat.x[i];
+        Vec<D> v = Vec<D>::zero();
+        v[0] = -wz * x[1];
+        v[1] = wz * x[0];
+        if constexpr (D == 3) v[1] += -wx * x[2], v[2] = wx * x[1];
+        u[i] = v;
+    }
+    const int c = lat.centre();
+    const Vec<3> w = curl(c, lat.view, u.data(), re, kc.n0, all);
+    CHECK(w[2] == Approx(2 * wz).epsilon(1e-12));
+    CHECK(w[0] == Approx(2 * wx).margin(1e-12));
+    CHECK(w[1] == Approx(0).margin(1e-12));
+}
