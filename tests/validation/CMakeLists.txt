@@ -59,3 +59,6 @@ set_tests_properties(restart PROPERTIES LABELS "validation;restart" TIMEOUT 600 
 # Divergence guard and write faults: the last good state and the failing one are kept, the message names them.
 add_test(NAME divergence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(divergence PROPERTIES LABELS "validation;input" TIMEOUT 600 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+# Every app on a short two-phase run (also the case that ./Alltest --sanitize runs under ASan/UBSan).
+add_test(NAME smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(smoke PROPERTIES LABELS smoke TIMEOUT 900 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
