@@ -305,13 +305,16 @@ ControlSettings readControlDict(const std::string& caseDir) {
             if (!e.isMap()) e.fail("expected a dictionary {type: bubbles, interval: ...}");
             FunctionObject f;
             f.name = name;
-            if (!e.has("type")) e.fail("key 'type' is required: bubbles");
-            f.type = e.at("type").asChoice({"bubbles"});
-            e.allowKeys({"type", "interval", "phase", "linkDistance", "smoothingRadius"});
+            if (!e.has("type")) e.fail("key 'type' is required: bubbles, pressureJump or energy");
+            f.type = e.at("type").asChoice({"bubbles", "pressureJump", "energy"});
+            if (f.type == "energy") e.allowKeys({"type", "interval"});
+            else if (f.type == "pressureJump") e.allowKeys({"type", "interval", "phase", "linkDistance", "band"});
+            else e.allowKeys({"type", "interval", "phase", "linkDistance", "smoothingRadius"});
             f.interval = positive(e, "interval");
             if (e.has("phase")) f.phase = e.at("phase").asString();
             f.linkDistance = positiveOr(e, "linkDistance", f.linkDistance);
-            f.smoothingRadius = positiveOr(e, "smoothingRadius", f.smoothingRadius);
+            if (f.type == "bubbles") f.smoothingRadius = positiveOr(e, "smoothingRadius", f.smoothingRadius);
+            if (f.type == "pressureJump") f.band = positiveOr(e, "band", f.band);
             c.functions.push_back(f);
         }
     }

@@ -13,11 +13,13 @@ enum class BoundaryType { noSlip, freeSlip };
 // objects). Each writes postProcessing/<name>.csv, the same file and columns as the utility of its type.
 struct FunctionObject {
     std::string name;             // the key under functions: also the output file name
-    std::string type;             // bubbles (the computation of mmpsBubbles)
+    std::string type;             // bubbles | pressureJump | energy (the computations of mmpsBubbles,
+                                  // mmpsPressureJump, mmpsEnergy)
     double interval = 0;          // simulated time between evaluations, > 0
     std::string phase;            // bubbles: the dispersed phase (empty: the lightest)
     double linkDistance = 1.5;    // bubbles: linking distance / l0
     double smoothingRadius = 3.0; // bubbles: phase-field radius / l0
+    double band = 4.0;            // pressureJump: the interface band left out of the means / l0
 };
 
 // system/controlDict

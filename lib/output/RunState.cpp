@@ -42,7 +42,8 @@ void writeRunState(const std::string& timeDir, const RunState& s) {
         if (s.functions.empty()) out << " {}";
         out << '\n';
         for (const FunctionState& f : s.functions) {
-            out << "  " << f.name << ":\n    nextTime: " << exact(f.nextTime) << "\n    nextLabel: " << f.tracker.nextLabel
+            out << "  " << f.name << ":\n    nextTime: " << exact(f.nextTime) << "\n    reference: " << exact(f.reference)
+                << "\n    nextLabel: " << f.tracker.nextLabel
                 << "\n    bubbles:" << (f.tracker.labels.empty() ? " []" : "") << '\n';
             for (std::size_t b = 0; b < f.tracker.labels.size(); ++b) {
                 out << "      - {label: " << f.tracker.labels[b] << ", ids: [";
@@ -71,6 +72,7 @@ bool readRunState(const std::string& timeDir, RunState& s) {
             FunctionState f;
             f.name = kv.first.as<std::string>();
             f.nextTime = kv.second["nextTime"].as<double>();
+            if (kv.second["reference"]) f.reference = kv.second["reference"].as<double>();
             f.tracker.nextLabel = kv.second["nextLabel"].as<int>();
             for (const auto& b : kv.second["bubbles"]) {
                 f.tracker.labels.push_back(b["label"].as<int>());

@@ -19,6 +19,7 @@ struct FunctionState {
     std::string name;
     double nextTime = 0;  // the function object's next evaluation
     TrackerState tracker;
+    double reference = 0; // energy: E_0 of Eq. (27), the mechanical energy at the run's first time
 };
 
 struct RunState {

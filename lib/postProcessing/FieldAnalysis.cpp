@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <unordered_map>
 
 namespace mmps {
@@ -118,6 +119,32 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
         out.push_back(r);
     }
     return out;
+}
+
+const char* pressureJumpCsvHeader() { return "time,p_inside,p_outside,jump,theory,bubble,radius,inside,outside"; }
+
+std::string pressureJumpCsvRows(double t, const std::vector<PressureJump>& jumps) {
+    std::ostringstream out;
+    out.precision(10);
+    for (const PressureJump& j : jumps)
+        out << t << ',' << j.pInside << ',' << j.pOutside << ',' << j.jump << ',' << j.theory << ',' << j.bubble << ','
+            << j.radius << ',' << j.inside << ',' << j.outside << '\n';
+    return out.str();
+}
+
+const char* energyCsvHeader() { return "time,kinetic,potential,mechanical,lowest,dissipation_rate_percent"; }
+
+// Eq. (27): R_ED = (E_M - E_0) / (E_0 - E_lowest), in per cent.
+double dissipationRatePercent(const MechanicalEnergy& e, double e0) {
+    return e0 - e.lowest != 0 ? 100 * (e.total - e0) / (e0 - e.lowest) : 0.0;
+}
+
+std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0) {
+    std::ostringstream out;
+    out.precision(12);
+    out << t << ',' << e.kinetic << ',' << e.potential << ',' << e.total << ',' << e.lowest << ','
+        << dissipationRatePercent(e, e0) << '\n';
+    return out.str();
 }
 
 template <int D>

@@ -28,6 +28,10 @@ template <int D>
 std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vector<Bubble<D>>& bubbles,
                                         const PhysicalProperties& phys, int phase, double l0, double band);
 
+// pressureJump.csv of mmpsPressureJump and the pressureJump function object.
+const char* pressureJumpCsvHeader();
+std::string pressureJumpCsvRows(double t, const std::vector<PressureJump>& jumps);
+
 // Fields at points, interpolated from the fluid particles with the MPS kernel of Eq. (9) (a Shepard mean,
 // sum w f / sum w, within radius re): NaN where no fluid particle is within re.
 // Fields: pressure, u, v(, w), density (the phase density), and alpha.<phase> (the volume fraction of a phase).
@@ -46,6 +50,11 @@ SampledFields<D> sampleFields(const ParticleSet<D>& ps, const PhysicalProperties
 struct MechanicalEnergy {
     double kinetic = 0, potential = 0, total = 0, lowest = 0;
 };
+// energy.csv of mmpsEnergy and the energy function object; e0: E_M at the first time (R_ED, Eq. 27).
+const char* energyCsvHeader();
+std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0);
+double dissipationRatePercent(const MechanicalEnergy& e, double e0);
+
 template <int D>
 MechanicalEnergy mechanicalEnergy(const ParticleSet<D>& ps, const PhysicalProperties& phys, const GenerateSettings& g);
 

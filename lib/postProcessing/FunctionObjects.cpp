@@ -58,14 +58,18 @@ Vec<D> upwardDirection(const PhysicalProperties& phys) {
 }
 
 template <int D>
-BubblesFunction<D>::BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime,
-                                    const FunctionState* restart)
-    : f_(f), caseDir_(s.caseDir), l0_(s.generate.spacing), up_(upwardDirection<D>(s.physics)) {
-    settings_.phase = dispersedPhase(s.physics, f.phase, "system/controlDict: functions." + f.name + ".phase");
+InRunFunction<D>::InRunFunction(const FunctionObject& f, const CaseSettings& s, double startTime,
+                                const FunctionState* restart)
+    : f_(f), caseDir_(s.caseDir), physics_(s.physics), generate_(s.generate), l0_(s.generate.spacing),
+      up_(upwardDirection<D>(s.physics)) {
+    if (f.type != "energy")
+        settings_.phase = dispersedPhase(s.physics, f.phase, "system/controlDict: functions." + f.name + ".phase");
     settings_.linkDistance = f.linkDistance;
     settings_.smoothingRadius = f.smoothingRadius;
     next_ = restart ? restart->nextTime : startTime;
-    if (restart) tracker_.restore(restart->tracker);
+    if (restart) tracker_.restore(restart->tracker), energyReference_ = restart->reference, haveReference_ = true;
+    const char* header = f.type == "energy" ? energyCsvHeader() : f.type == "pressureJump" ? pressureJumpCsvHeader()
+                                                                                           : bubblesCsvHeader();
     // A restart keeps the rows before its next evaluation and continues the file.
     const fs::path file = fs::path(caseDir_) / "postProcessing" / (f.name + ".csv");
     fs::create_directories(file.parent_path());
@@ -79,19 +83,29 @@ BubblesFunction<D>::BubblesFunction(const FunctionObject& f, const CaseSettings&
             if (std::strtod(line.c_str(), nullptr) < keepBefore) kept += line + '\n';
     }
     std::ofstream out(file, std::ios::trunc);
-    out << bubblesCsvHeader() << '\n' << kept;
+    out << header << '\n' << kept;
     if (!out) throw SolverError("cannot write " + file.string());
 }
 
 template <int D>
-void BubblesFunction<D>::execute(const ParticleSet<D>& ps, double time, bool writeInterface) {
-    auto bubbles = findBubbles<D>(ps, l0_, up_, settings_);
-    tracker_.assign(bubbles);
+void InRunFunction<D>::execute(const ParticleSet<D>& ps, double time, bool writeInterface) {
     const fs::path file = fs::path(caseDir_) / "postProcessing" / (f_.name + ".csv");
     std::ofstream out(file, std::ios::app);
-    out << bubblesCsvRows<D>(time, bubbles);
+    std::vector<Bubble<D>> bubbles;
+    if (f_.type == "energy") {
+        const MechanicalEnergy e = mechanicalEnergy<D>(ps, physics_, generate_);
+        if (!haveReference_) energyReference_ = e.total, haveReference_ = true;
+        out << energyCsvRow(time, e, energyReference_);
+    } else {
+        bubbles = findBubbles<D>(ps, l0_, up_, settings_);
+        tracker_.assign(bubbles);
+        if (f_.type == "pressureJump")
+            out << pressureJumpCsvRows(time, pressureJumps<D>(ps, bubbles, physics_, settings_.phase, l0_, f_.band));
+        else
+            out << bubblesCsvRows<D>(time, bubbles);
+    }
     if (!out) throw SolverError("cannot write " + file.string());
-    if (writeInterface) {
+    if (writeInterface && f_.type == "bubbles") {
         const fs::path dir = fs::path(caseDir_) / "postProcessing" / f_.name / timeName(time);
         fs::create_directories(dir);
         vtkNew<vtkXMLPolyDataWriter> writer;
@@ -104,8 +118,8 @@ void BubblesFunction<D>::execute(const ParticleSet<D>& ps, double time, bool wri
     next_ = (std::floor(time / f_.interval + 1e-6) + 1) * f_.interval;
 }
 
-template class BubblesFunction<2>;
-template class BubblesFunction<3>;
+template class InRunFunction<2>;
+template class InRunFunction<3>;
 template std::string bubblesCsvRows(double, const std::vector<Bubble<2>>&);
 template std::string bubblesCsvRows(double, const std::vector<Bubble<3>>&);
 template Vec<2> upwardDirection<2>(const PhysicalProperties&);

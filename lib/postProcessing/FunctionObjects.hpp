@@ -4,6 +4,7 @@
 #include "caseIO/CaseSettings.hpp"
 #include "particles/ParticleSet.hpp"
 #include "postProcessing/BubbleAnalysis.hpp"
+#include "postProcessing/FieldAnalysis.hpp"
 
 #include <memory>
 #include <string>
@@ -11,22 +12,27 @@
 
 namespace mmps {
 
-// postProcessing/<name>.csv with the columns of mmpsBubbles, and postProcessing/<name>/<time>/interface.vtp at
-// the times the solver also writes particles.
+// One function object of controlDict: postProcessing/<name>.csv with the columns of its utility (bubbles:
+// mmpsBubbles, and postProcessing/<name>/<time>/interface.vtp at the solver's write times; pressureJump:
+// mmpsPressureJump; energy: mmpsEnergy, E_0 being the energy at the run's first time).
 template <int D>
-class BubblesFunction {
+class InRunFunction {
 public:
     // `restart`: its state saved with the start time directory; the CSV keeps the rows before the restored
     // next evaluation (before startTime without one), so a restart neither repeats nor loses rows.
-    BubblesFunction(const FunctionObject& f, const CaseSettings& s, double startTime, const FunctionState* restart = nullptr);
+    InRunFunction(const FunctionObject& f, const CaseSettings& s, double startTime, const FunctionState* restart = nullptr);
     double nextTime() const { return next_; }
     void execute(const ParticleSet<D>& ps, double time, bool writeInterface);
     // What a restart needs to continue the same rows and bubble ids.
-    FunctionState state() const { return {f_.name, next_, tracker_.state()}; }
+    FunctionState state() const { return {f_.name, next_, tracker_.state(), energyReference_}; }
 
 private:
     FunctionObject f_;
     std::string caseDir_;
+    PhysicalProperties physics_;
+    GenerateSettings generate_;
+    double energyReference_ = 0;
+    bool haveReference_ = false;
     BubbleSettings settings_;
     double l0_;
     Vec<D> up_;

@@ -108,7 +108,7 @@ private:
     std::vector<char> surface_, inSystem_;
     CurvatureField<D> curvature_;
     std::vector<Vec<D>> uStar_, uNew_;
-    std::vector<BubblesFunction<D>> functions_;
+    std::vector<InRunFunction<D>> functions_;
     std::unique_ptr<StabilityMonitor> monitor_;
     double pressureScale_ = 0;  // characteristicPressure() at the first start, kept by restarts
     RunState restart_;          // what the start time directory held (functions, monitor volumes)

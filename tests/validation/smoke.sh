@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A short two-phase run through every app (label "smoke"; the sanitizer build runs it): risingBubble2D at
 # l0 = 0.04 to t = 0.1 with the bubbles function object and vorticity output, a restart to t = 0.15, then each
-# post-processing utility. Passes when every app exits 0 and writes its file.
+# post-processing utility. Passes when every app exits 0 and writes its file, and the energy and pressureJump
+# function objects equal their utilities at the written times.
 #   smoke.sh SOURCE_ROOT WORK_DIR
 set -euo pipefail
 root="$1"; c="$2/smoke"
@@ -9,19 +10,34 @@ root="$1"; c="$2/smoke"
 rm -rf "$c"; cp -r "$root/caseTemplates/risingBubble2D" "$c"
 mmpsDictionary -case "$c" system/generateDict -entry spacing -set 0.04 > /dev/null
 mmpsDictionary -case "$c" system/controlDict -entry endTime -set 0.1 > /dev/null
-printf 'writeFields: [vorticity]\n' >> "$c/system/controlDict"
+cat > "$c/system/controlDict" <<'DICT'
+endTime: 0.1
+deltaT: 2.0e-3
+writeInterval: 0.05
+writeFields: [vorticity]
+functions:
+  bubbles: {type: bubbles, interval: 0.01, phase: gas}
+  jumpRun: {type: pressureJump, interval: 0.05, phase: gas}
+  energyRun: {type: energy, interval: 0.05}
+DICT
 mmpsGenerate -case "$c" > "$c/log.mmpsGenerate"
 mmpsSolver -case "$c" > "$c/log.mmpsSolver"
 mmpsDictionary -case "$c" system/controlDict -entry endTime -set 0.15 > /dev/null
 printf 'startFrom: latestTime\n' >> "$c/system/controlDict"
 mmpsSolver -case "$c" > "$c/log.mmpsSolver.restart"
 mmpsBubbles -case "$c" > "$c/log.mmpsBubbles"
-mmpsPressureJump -case "$c" -time latestTime > "$c/log.mmpsPressureJump"
+mmpsPressureJump -case "$c" -phase gas > "$c/log.mmpsPressureJump"
 mmpsSample -case "$c" -line 0.5,0,0.5,2 -name axis > "$c/log.mmpsSample"
 mmpsEnergy -case "$c" > "$c/log.mmpsEnergy"
 mmpsDensityProfile -case "$c" -time 0,0.15 > "$c/log.mmpsDensityProfile"
 for f in bubbles pressureJump axis energy densityProfile stability; do
   [ -s "$c/postProcessing/$f.csv" ] || { echo "FAIL: postProcessing/$f.csv missing"; exit 1; }
+done
+# The function objects give what the utilities give at the same times (same code, same columns).
+for pair in "energyRun energy" "jumpRun pressureJump"; do
+  set -- $pair
+  cmp -s "$c/postProcessing/$1.csv" "$c/postProcessing/$2.csv" || {
+    echo "FAIL: postProcessing/$1.csv (function object) differs from $2.csv (utility)"; diff "$c/postProcessing/$1.csv" "$c/postProcessing/$2.csv" | head; exit 1; }
 done
 python3 -c "import meshio, sys; m = meshio.read('$c/0.15/particles.vtu'); sys.exit(0 if 'vorticity' in m.point_data else 1)" \
   || { echo "FAIL: no vorticity in 0.15/particles.vtu"; exit 1; }

@@ -19,20 +19,18 @@ namespace fs = std::filesystem;
 template <int D>
 int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, const GenerateSettings& g) {
     std::ostringstream rows;
-    rows.precision(12);
     double e0 = NAN;
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [name, t] : times) {
         const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
         const MechanicalEnergy e = mechanicalEnergy<D>(ps, phys, g);
         if (std::isnan(e0)) e0 = e.total;
-        const double rate = e0 - e.lowest != 0 ? 100 * (e.total - e0) / (e0 - e.lowest) : 0.0;  // Eq. (27)
-        rows << t << ',' << e.kinetic << ',' << e.potential << ',' << e.total << ',' << e.lowest << ',' << rate << '\n';
+        const double rate = dissipationRatePercent(e, e0);
+        rows << energyCsvRow(t, e, e0);
         std::printf("  t = %-10s E_k %.6g, E_p %.6g, E_M %.6g, E_lowest %.6g, R_ED %+.3f %%\n", name.c_str(), e.kinetic,
                     e.potential, e.total, e.lowest, rate);
     }
-    const std::string file = writePostProcessingCsv(caseDir, "energy",
-                                                    "time,kinetic,potential,mechanical,lowest,dissipation_rate_percent", rows.str());
+    const std::string file = writePostProcessingCsv(caseDir, "energy", energyCsvHeader(), rows.str());
     std::printf("  wrote %s (%zu times; energies per unit depth in 2D)\n", file.c_str(), times.size());
     return 0;
 }

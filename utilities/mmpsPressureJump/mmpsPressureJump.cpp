@@ -24,22 +24,20 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     std::printf("  phase    %s, band %g l0 (pressures averaged farther than it from the interface and walls)\n",
                 phys.phases[s.phase].name.c_str(), band);
     std::ostringstream rows;
-    rows.precision(10);
     BubbleTracker<D> tracker;
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [name, t] : times) {
         const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
         auto bubbles = findBubbles<D>(ps, l0, upwardDirection<D>(phys), s);
         tracker.assign(bubbles);
-        for (const PressureJump& j : pressureJumps<D>(ps, bubbles, phys, s.phase, l0, band)) {
-            rows << t << ',' << j.pInside << ',' << j.pOutside << ',' << j.jump << ',' << j.theory << ',' << j.bubble << ','
-                 << j.radius << ',' << j.inside << ',' << j.outside << '\n';
+        const std::vector<PressureJump> jumps = pressureJumps<D>(ps, bubbles, phys, s.phase, l0, band);
+        rows << pressureJumpCsvRows(t, jumps);
+        for (const PressureJump& j : jumps) {
             std::printf("  t = %-10s bubble %d: R = %.5g, jump %.6g against Laplace %.6g (%+.2f %%)\n", name.c_str(), j.bubble,
                         j.radius, j.jump, j.theory, j.theory != 0 ? 100 * (j.jump / j.theory - 1) : 0.0);
         }
     }
-    const std::string file = writePostProcessingCsv(caseDir, "pressureJump",
-                                                    "time,p_inside,p_outside,jump,theory,bubble,radius,inside,outside", rows.str());
+    const std::string file = writePostProcessingCsv(caseDir, "pressureJump", pressureJumpCsvHeader(), rows.str());
     std::printf("  wrote %s (%zu times)\n", file.c_str(), times.size());
     return 0;
 }
