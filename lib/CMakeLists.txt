@@ -2,6 +2,7 @@ add_library(mmpsLib
   caseIO/Dictionary.cpp
   caseIO/CaseSettings.cpp
   core/Application.cpp
+  models/ImplicitViscosity.cpp
   neighbours/CellGrid.cpp
   output/ParticleIO.cpp
   output/RunState.cpp
@@ -11,6 +12,7 @@ add_library(mmpsLib
   postProcessing/FunctionObjects.cpp
   preprocessing/ParticleGenerator.cpp
   pressure/PressurePoisson.cpp
+  pressure/SymmetricSolver.cpp
   timeStepping/SemiImplicitSolver.cpp
   timeStepping/StabilityMonitor.cpp
 )

@@ -100,7 +100,7 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
     d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision", "densitySmoothing",
-                 "surfaceTension", "compressibility"});
+                 "surfaceTension", "compressibility", "viscosity"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -135,6 +135,10 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.densitySmoothing = ds.get("enabled", s.densitySmoothing);
     s.densitySelfWeight = ds.get("selfWeight", s.densitySelfWeight);
     if (!(s.densitySelfWeight >= 0 && s.densitySelfWeight <= 1e3)) ds.at("selfWeight").fail("expected a number in [0, 1000]");
+
+    const DictEntry visc = d.optionalMap("viscosity");
+    visc.allowKeys({"scheme"});
+    s.viscosityScheme = visc.getChoice("scheme", s.viscosityScheme, {"explicit", "implicit"});
 
     const DictEntry st = d.optionalMap("surfaceTension");
     st.allowKeys({"smoothingRadius", "fitRadius"});
@@ -321,11 +325,11 @@ ControlSettings readControlDict(const std::string& caseDir) {
     return c;
 }
 
-SolutionSettings readSolution(const std::string& caseDir) {
+SolutionSettings readSolution(const std::string& caseDir, const std::string& block) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSolution");
-    d.allowKeys({"pressure"});
+    d.allowKeys({"pressure", "viscosity"});
     SolutionSettings s;
-    const DictEntry p = d.optionalMap("pressure");
+    const DictEntry p = d.optionalMap(block);
     p.allowKeys({"solver", "preconditioner", "tolerance", "maxIter"});
     s.solver = p.getChoice("solver", s.solver, {"CG", "CHOLMOD"});
     s.preconditioner = p.getChoice("preconditioner", s.preconditioner, {"incompleteCholesky", "diagonal", "none"});
@@ -349,6 +353,7 @@ CaseSettings readCase(const std::string& caseDir) {
     c.control = readControlDict(caseDir);
     c.schemes = readSchemes(caseDir);
     c.solution = readSolution(caseDir);
+    if (c.schemes.viscosityScheme == "implicit") c.viscositySolution = readSolution(caseDir, "viscosity");
     for (const auto& [name, cs] : c.schemes.soundSpeed) {
         const int k = c.physics.phaseIndex(name);
         if (k < 0)

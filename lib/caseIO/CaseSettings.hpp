@@ -65,6 +65,9 @@ struct SchemeSettings {
     // Surface tension, section 2.5: radius r_s / l0 of the Gaussian colour smoothing, Eq. (16).
     double surfaceSmoothingRadius = 3.1;
     double surfaceFitRadius = 3.1;  // r / l0 of the least-squares Taylor fit of Eq. (17)
+    // The viscous term of Eq. (4): explicit (the paper; dt <= maxDiffusion l0^2 / nu) or implicit (backward Euler,
+    // a symmetric solve per velocity component with mpsSolution's viscosity settings).
+    std::string viscosityScheme = "explicit";
     // Compressible phases, Eq. (11): sound speed per phase name; phases not listed take
     // C_s = sqrt(dP / (rho_phase densityVariation)), dP the scene's pressure scale (README, soundSpeedRule).
     std::vector<std::pair<std::string, double>> soundSpeed;
@@ -129,7 +132,8 @@ struct CaseSettings {
     std::filesystem::file_time_type controlDictTime{};
     ControlSettings control;
     SchemeSettings schemes;
-    SolutionSettings solution;
+    SolutionSettings solution;           // mpsSolution pressure
+    SolutionSettings viscositySolution;  // mpsSolution viscosity (implicit viscosity)
     GenerateSettings generate;
     PhysicalProperties physics;
 };
@@ -141,7 +145,8 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
 ControlSettings readControlDict(const std::string& caseDir);
 // The case's dimension: the length of domain.min in system/generateDict.
 int readDimension(const std::string& caseDir);
-SolutionSettings readSolution(const std::string& caseDir);
+// One block of system/mpsSolution: pressure or viscosity.
+SolutionSettings readSolution(const std::string& caseDir, const std::string& block = "pressure");
 // Reads all five dictionaries (the solver's view of a case).
 CaseSettings readCase(const std::string& caseDir);
 

@@ -10,19 +10,19 @@ MMPS_HD double harmonicViscosity(double mi, double mj) {
     return mi + mj > 0 ? 2.0 * mi * mj / (mi + mj) : 0.0;
 }
 
-// Eq. (4): F^V_i / rho_i = 2D/(n0 lambda rho_i) sum_j 2 mu_i mu_j/(mu_i + mu_j) (u_j - u_i) W(r_ij, r_e).
-// Walls and dummies do not enter; mirror particles replace them: every fluid particle j has a mirror
-// across each nearby wall plane (and across pairs/triples of planes in corners) whose velocity is
-// Eq. (22) (freeSlip: normal component reversed) or Eq. (23) (noSlip: whole velocity reversed), walls at rest.
-// |x_i - mirror(x_j)| = |mirror(x_i) - x_j|, so the mirrors near i are found by searching around mirror(x_i).
-template <int D>
-MMPS_HD Vec<D> viscousAcceleration(int i, const ParticleView<D>& p, const MpsConstants& c, const BoxWalls<D>& walls) {
+// The pairs of Eq. (4) around fluid particle i: calls f(j, sign, a_ij) for every fluid neighbour j within re and
+// every mirror image of one, with a_ij = 2D/(n0 lambda) 2 mu_i mu_j/(mu_i + mu_j) W(r_ij, r_e) and sign[m] the
+// factor of velocity component m of the image (1 for real neighbours). Walls and dummies do not enter; mirror
+// particles replace them: every fluid particle j has a mirror across each nearby wall plane (and across pairs/
+// triples of planes in corners) whose velocity is Eq. (22) (freeSlip: normal component reversed) or Eq. (23)
+// (noSlip: whole velocity reversed), walls at rest. |x_i - mirror(x_j)| = |mirror(x_i) - x_j|, so the mirrors
+// near i are found by searching around mirror(x_i), and a_ij of an image is symmetric in i and j.
+template <int D, class F>
+MMPS_HD void forEachViscousPair(int i, const ParticleView<D>& p, const MpsConstants& c, const BoxWalls<D>& walls, F&& f) {
     const double re = c.reL;
+    const double scale = 2.0 * D / (c.n0L * c.lambdaL);
     const Vec<D> xi = p.position[i];
-    const Vec<D> ui = p.velocity[i];
-    Vec<D> sum = Vec<D>::zero();
-    // Walls within re of particle i: bit 2k+s for side s (0 lower, 1 upper) of axis k.
-    int near[D];  // per axis: -1 none, 0 lower wall, 1 upper wall
+    int near[D];  // per axis: -1 none, 0 lower wall, 1 upper wall within re
     for (int k = 0; k < D; ++k) {
         near[k] = -1;
         if (xi[k] - walls.lower[k] < re) near[k] = 0;
@@ -33,9 +33,7 @@ MMPS_HD Vec<D> viscousAcceleration(int i, const ParticleView<D>& p, const MpsCon
         bool valid = true;
         Vec<D> xm = xi;
         double sign[D];
-        for (int k = 0; k < D; ++k) {
-            sign[k] = 1.0;
-        }
+        for (int k = 0; k < D; ++k) sign[k] = 1.0;
         for (int k = 0; k < D && valid; ++k) {
             if (!(mask & (1 << k))) continue;
             if (near[k] < 0) { valid = false; break; }
@@ -47,12 +45,23 @@ MMPS_HD Vec<D> viscousAcceleration(int i, const ParticleView<D>& p, const MpsCon
         if (!valid) continue;
         p.grid.forEachNear(p.position, xm, re, [&](int j, const Vec<D>&, double r) {
             if (p.kind[j] != fluidKind || (mask == 0 && j == i)) return;
-            Vec<D> uj = p.velocity[j];
-            for (int m = 0; m < D; ++m) uj[m] *= sign[m];
-            sum += (uj - ui) * (harmonicViscosity(p.mu[i], p.mu[j]) * kernelWeight(r, re));
+            f(j, sign, scale * harmonicViscosity(p.mu[i], p.mu[j]) * kernelWeight(r, re));
         });
     }
-    return sum * (2.0 * D / (c.n0L * c.lambdaL * p.rho[i]));
+}
+
+// Eq. (4): F^V_i / rho_i = 2D/(n0 lambda rho_i) sum_j 2 mu_i mu_j/(mu_i + mu_j) (u_j - u_i) W(r_ij, r_e),
+// over the pairs of forEachViscousPair (real neighbours and mirror images).
+template <int D>
+MMPS_HD Vec<D> viscousAcceleration(int i, const ParticleView<D>& p, const MpsConstants& c, const BoxWalls<D>& walls) {
+    const Vec<D> ui = p.velocity[i];
+    Vec<D> sum = Vec<D>::zero();
+    forEachViscousPair(i, p, c, walls, [&](int j, const double* sign, double a) {
+        Vec<D> uj = p.velocity[j];
+        for (int m = 0; m < D; ++m) uj[m] *= sign[m];
+        sum += (uj - ui) * a;
+    });
+    return sum * (1.0 / p.rho[i]);
 }
 
 } // namespace mmps

@@ -21,6 +21,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <cctype>
+#include <cstdint>
+#include <iterator>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -108,6 +111,31 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
 }
 
 namespace {
+// The bytes of the first `chars` characters of a base64 text (fewer when it is shorter or invalid).
+std::vector<unsigned char> decodeBase64(const std::string& text, std::size_t chars) {
+    auto value = [](char c) -> int {
+        if (c >= 'A' && c <= 'Z') return c - 'A';
+        if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+        if (c >= '0' && c <= '9') return c - '0' + 52;
+        if (c == '+') return 62;
+        if (c == '/') return 63;
+        return -1;
+    };
+    std::vector<unsigned char> out;
+    const std::size_t n = std::min(chars, text.size()) / 4 * 4;
+    for (std::size_t i = 0; i < n; i += 4) {
+        int v[4];
+        for (int k = 0; k < 4; ++k) v[k] = value(text[i + k]);
+        if (v[0] < 0 || v[1] < 0) break;
+        out.push_back(static_cast<unsigned char>((v[0] << 2) | (v[1] >> 4)));
+        if (v[2] < 0) break;
+        out.push_back(static_cast<unsigned char>(((v[1] & 15) << 4) | (v[2] >> 2)));
+        if (v[3] < 0) break;
+        out.push_back(static_cast<unsigned char>(((v[2] & 3) << 6) | v[3]));
+    }
+    return out;
+}
+
 // VTK's XML reader trusts the structure of the file (an unknown DataArray type crashes it: found by
 // tests/fuzz/fuzzVtu), so the element tree is checked first with VTK's own parser.
 void checkVtuStructure(const std::string& file) {
@@ -128,6 +156,44 @@ void checkVtuStructure(const std::string& file) {
     static const std::set<std::string> types = {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64",
                                                 "UInt64", "Float32", "Float64", "String"};
     static const std::set<std::string> formats = {"ascii", "binary", "appended"};
+    // Inline binary data starts with a base64 header (VTK's layout: UInt32 or UInt64 words): uncompressed, the
+    // byte count; compressed, [blocks, block size, last block size, compressed sizes...]. VTK divides by the block
+    // size unchecked (a zero one, e.g. read with the wrong header_type, is a crash: found by tests/fuzz/fuzzVtu).
+    const char* headerTypeText = root->GetAttribute("header_type");
+    const std::string headerType = headerTypeText ? headerTypeText : "UInt32";
+    if (headerType != "UInt32" && headerType != "UInt64") bad("header_type '" + headerType + "' is not UInt32 or UInt64");
+    const std::size_t word = headerType == "UInt64" ? 8 : 4;
+    const char* compressorText = root->GetAttribute("compressor");
+    const bool compressed = compressorText != nullptr;
+    if (compressed && std::string(compressorText) != "vtkZLibDataCompressor" && std::string(compressorText) != "vtkLZ4DataCompressor" &&
+        std::string(compressorText) != "vtkLZMADataCompressor")
+        bad(std::string("unknown compressor '") + compressorText + "'");
+    auto checkBinary = [&](const std::string& text, const std::string& label) {
+        const std::size_t bytes = text.size() / 4 * 3;  // what the whole text decodes to, at most
+        auto words = [&](std::size_t count) {          // the first `count` header words
+            std::vector<std::uint64_t> out;
+            const std::vector<unsigned char> d = decodeBase64(text, (count * word + 2) / 3 * 4);
+            if (d.size() < count * word) bad(label + " has a truncated binary header");
+            for (std::size_t k = 0; k < count; ++k) {
+                std::uint64_t v = 0;
+                for (std::size_t b = 0; b < word; ++b) v |= std::uint64_t(d[k * word + b]) << (8 * b);  // little endian
+                out.push_back(v);
+            }
+            return out;
+        };
+        if (!compressed) {
+            if (words(1)[0] > bytes) bad(label + " declares more data than it holds");
+            return;
+        }
+        const std::vector<std::uint64_t> head = words(3);
+        const std::uint64_t blocks = head[0], blockSize = head[1], lastSize = head[2];
+        if (blocks == 0) return;
+        if (blockSize == 0 || lastSize > blockSize || blocks > bytes) bad(label + " has a corrupt compression header");
+        const std::vector<std::uint64_t> all = words(3 + std::size_t(blocks));
+        std::uint64_t total = 0;
+        for (std::size_t k = 3; k < all.size(); ++k) total += all[k];
+        if (total > bytes) bad(label + " declares more compressed data than it holds");
+    };
     // Every DataArray: a known type and format, and a sane component count.
     std::vector<vtkXMLDataElement*> stack = {root};
     while (!stack.empty()) {
@@ -145,6 +211,26 @@ void checkVtuStructure(const std::string& file) {
         if (e->GetAttribute("NumberOfComponents") && (!e->GetScalarAttribute("NumberOfComponents", components) ||
                                                       components < 1 || components > 64))
             bad(label + " has a bad NumberOfComponents");
+    }
+    // The inline data itself, from the file's text (VTK's parser skips it).
+    {
+        std::ifstream in(file, std::ios::binary);
+        const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        for (std::size_t at = all.find("<DataArray"); at != std::string::npos; at = all.find("<DataArray", at + 1)) {
+            const std::size_t close = all.find('>', at);
+            if (close == std::string::npos) bad("a <DataArray> tag is not closed");
+            const std::string tag = all.substr(at, close - at);
+            if (tag.find("format=\"binary\"") == std::string::npos || tag.back() == '/') continue;
+            const std::size_t end = all.find("</DataArray>", close);
+            if (end == std::string::npos) bad("a <DataArray> is not closed");
+            const std::size_t name = tag.find("Name=\"");
+            const std::string label = "DataArray '" + (name == std::string::npos ? std::string("?")
+                                                        : tag.substr(name + 6, tag.find('"', name + 6) - name - 6)) + "'";
+            std::string text;
+            for (std::size_t c = close + 1; c < end; ++c)
+                if (!std::isspace(static_cast<unsigned char>(all[c]))) text += all[c];
+            checkBinary(text, label);
+        }
     }
     for (int k = 0; k < grid->GetNumberOfNestedElements(); ++k) {
         vtkXMLDataElement* piece = grid->GetNestedElement(k);

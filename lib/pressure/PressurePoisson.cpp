@@ -2,24 +2,13 @@
 
 #include "models/PressureGradient.hpp"
 
-#include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 
 namespace mmps {
 
 template <int D>
-struct PressurePoisson<D>::Solvers {
-    using Matrix = Eigen::SparseMatrix<double>;
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>> cgIc;
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cgDiagonal;
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner> cgNone;
-    Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> cholmod;
-};
-
-template <int D>
 PressurePoisson<D>::PressurePoisson(const SolutionSettings& settings)
-    : settings_(settings), solvers_(std::make_unique<Solvers>()) {}
+    : solver_(settings) {}
 
 template <int D>
 PressurePoisson<D>::~PressurePoisson() = default;
@@ -83,35 +72,8 @@ PpeResult PressurePoisson<D>::solve(std::vector<double>& pressure) {
     for (int r = 0; r < rows; ++r) x[r] = pressure[particleOfRow_[r]];
     std::fill(pressure.begin(), pressure.end(), 0.0);
     if (rows == 0) return res;
-    const double bnorm = b_.norm();
-    if (bnorm == 0) {
-        return res;  // p = 0 solves A p = 0
-    }
-    auto runCg = [&](auto& cg) {
-        cg.setTolerance(settings_.tolerance);
-        cg.setMaxIterations(settings_.maxIter);
-        cg.compute(A_);
-        x = cg.solveWithGuess(b_, x);
-        res.iterations = int(cg.iterations());
-        res.converged = cg.info() == Eigen::Success;
-    };
-    if (settings_.solver == "CHOLMOD") {
-        solvers_->cholmod.compute(A_);
-        if (solvers_->cholmod.info() != Eigen::Success) {
-            res.converged = false;
-        } else {
-            x = solvers_->cholmod.solve(b_);
-            res.iterations = 1;
-        }
-    } else if (settings_.preconditioner == "incompleteCholesky") {
-        runCg(solvers_->cgIc);
-    } else if (settings_.preconditioner == "diagonal") {
-        runCg(solvers_->cgDiagonal);
-    } else {
-        runCg(solvers_->cgNone);
-    }
-    res.residual = (b_ - A_ * x).norm() / bnorm;
-    if (!(res.residual <= settings_.tolerance * 10)) res.converged = false;
+    const SolveResult solved = solver_.solve(A_, b_, x);
+    res.iterations = solved.iterations, res.residual = solved.residual, res.converged = solved.converged;
     for (int r = 0; r < rows; ++r) pressure[particleOfRow_[r]] = x[r];
     return res;
 }

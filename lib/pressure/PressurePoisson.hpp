@@ -3,6 +3,7 @@
 #pragma once
 #include "caseIO/CaseSettings.hpp"
 #include "operators/ParticleView.hpp"
+#include "pressure/SymmetricSolver.hpp"
 
 #include <Eigen/Sparse>
 #include <memory>
@@ -37,13 +38,11 @@ public:
     const Eigen::VectorXd& rhs() const { return b_; }
 
 private:
-    struct Solvers;
-    SolutionSettings settings_;
+    SymmetricSolver solver_;
     std::vector<int> unknown_;  // particle -> row, -1 if not in the system
     std::vector<int> particleOfRow_;
     Eigen::SparseMatrix<double> A_;
     Eigen::VectorXd b_;
-    std::unique_ptr<Solvers> solvers_;
 };
 
 extern template class PressurePoisson<2>;

@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "models/DensitySmoothing.hpp"
+#include "models/ImplicitViscosity.hpp"
 #include "models/PressureGradient.hpp"
 #include "models/Viscosity.hpp"
 #include "operators/MpsOperators.hpp"
@@ -49,7 +50,8 @@ std::string ActiveModels::describe() const {
     add(gravity, "gravity");
     add(densitySmoothing, "density smoothing (Eq. 3)");
     add(surfaceTension, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
-    add(viscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
+    add(viscosity && !implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
+    add(viscosity && implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
     add(compressible, "compressible term (Eq. 11)");
     add(freeSurface, "free-surface detection");
@@ -144,6 +146,10 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     // with the same sound speeds rather than ones from its current velocities.
     pressureScale_ = restarted_ && restart_.pressureScale > 0 ? restart_.pressureScale : characteristicPressure();
     chooseSoundSpeeds();
+    if (models_.viscosity && s_.schemes.viscosityScheme == "implicit") {
+        implicitViscosity_ = std::make_unique<ImplicitViscosity<D>>(s_.viscositySolution);
+        models_.implicitViscosity = true;
+    }
 
     // The neighbour grid covers the box, its wall layers and one spacing of margin.
     Vec<D> lo, hi;
@@ -269,7 +275,7 @@ double SemiImplicitSolver<D>::stableTimeStep() const {
     const double l0 = c_.l0;
     double dt = s_.control.deltaT;
     if (umax > 0) dt = std::min(dt, s_.control.maxCourant * l0 / umax);
-    if (models_.viscosity && maxKinematicViscosity_ > 0)
+    if (models_.viscosity && !implicitViscosity_ && maxKinematicViscosity_ > 0)
         dt = std::min(dt, s_.control.maxDiffusion * l0 * l0 / maxKinematicViscosity_);
     // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
     double g = std::sqrt(norm2(gravity_));
@@ -292,16 +298,19 @@ void SemiImplicitSolver<D>::advance(double dt) {
         buildGrid("before the step");
     }
     uStar_.resize(n), uNew_.resize(n);
+    if (implicitViscosity_) explicitAcceleration_.resize(n);
     if (models_.densitySmoothing) {
         ScopedTimer t(timers_.forces);
         smoothDensity();
     }
 
-    // Prediction: u* = u^n + dt (F^V/rho + g); r* = r^n + dt u*.
+    // Prediction: u* = u^n + dt (F^V/rho + g + F^S/rho); r* = r^n + dt u*. With implicit viscosity F^V is
+    // taken at u* (ImplicitViscosity), the other accelerations explicitly.
     {
         ScopedTimer t(timers_.forces);
         const ParticleView<D> v = view(ps_.velocity);
-        const bool viscosity = models_.viscosity;
+        const bool implicit = implicitViscosity_ != nullptr;
+        const bool viscosity = models_.viscosity && !implicit;
         const Vec<D> g = gravity_;
         const MpsConstants c = c_;
         const BoxWalls<D> walls = walls_;
@@ -319,8 +328,18 @@ void SemiImplicitSolver<D>::advance(double dt) {
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
             if (surfaceTension && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
-            uStar_[i] = v.velocity[i] + a * dt;
+            if (implicit) explicitAcceleration_[i] = a;
+            else uStar_[i] = v.velocity[i] + a * dt;
         });
+        if (implicit) {
+            lastViscousSolve_ = implicitViscosity_->predict(v, c, walls, dt, explicitAcceleration_, uStar_);
+            if (!(lastViscousSolve_.residual <= 1.0))
+                throw SolverError("the implicit viscous step diverged at t = " + timeName(time_) + " (relative residual " +
+                                  std::to_string(lastViscousSolve_.residual) + "); reduce deltaT in system/controlDict");
+            if (!lastViscousSolve_.converged)
+                log::warning("implicit viscous step did not converge at t = " + timeName(time_) + ": residual " +
+                             std::to_string(lastViscousSolve_.residual) + "; raise viscosity.maxIter in system/mpsSolution");
+        }
         for (int i = 0; i < n; ++i)
             if (ps_.kind[i] == fluidKind) ps_.position[i] += uStar_[i] * dt;
     }

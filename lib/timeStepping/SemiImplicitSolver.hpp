@@ -11,6 +11,7 @@
 #include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FunctionObjects.hpp"
 #include "pressure/PressurePoisson.hpp"
+#include "models/ImplicitViscosity.hpp"
 #include "timeStepping/StabilityMonitor.hpp"
 #include "output/RunState.hpp"
 
@@ -24,6 +25,7 @@ namespace mmps {
 // Which parts of the step run for this scene.
 struct ActiveModels {
     bool viscosity = false;     // some phase has mu > 0
+    bool implicitViscosity = false; // mpsSchemes viscosity.scheme: implicit
     bool gravity = false;       // |g| > 0
     bool freeSurface = false;   // the fluid does not fill the box
     bool stabilisingTerm = false;
@@ -102,6 +104,9 @@ private:
     std::unique_ptr<CellGrid<D>> grid_;
     PressurePoisson<D> ppe_;
     PpeResult lastPpe_;
+    std::unique_ptr<ImplicitViscosity<D>> implicitViscosity_;
+    SolveResult lastViscousSolve_;
+    std::vector<Vec<D>> explicitAcceleration_;
     // per-particle work arrays of the step
     std::vector<double> phaseRho_, rho_, mu_, n_, source_, compressibleDiagonal_, smoothedRho_;
     std::vector<int> neighbourCount_;

@@ -1,0 +1,36 @@
+// The viscous step of the prediction taken implicitly (backward Euler on the harmonic-mean Laplacian of Eq. 4):
+//   rho_i (u*_i - u^n_i) / dt - sum_j a_ij (s u*_j - u*_i) = rho_i a_i
+// for every fluid particle, a_i the explicit accelerations (gravity, surface tension), the pairs (j, s, a_ij)
+// those of forEachViscousPair (mirror images with their Eq. 22/23 signs s). Multiplied by rho_i the system is
+// symmetric (a_ij = a_ji, also for images) and diagonally dominant, so one solve per velocity component with the
+// PPE's SymmetricSolver. It removes the explicit limit dt <= maxDiffusion l0^2 / nu.
+#pragma once
+#include "caseIO/CaseSettings.hpp"
+#include "operators/ParticleView.hpp"
+#include "pressure/SymmetricSolver.hpp"
+
+#include <Eigen/Sparse>
+#include <vector>
+
+namespace mmps {
+
+template <int D>
+class ImplicitViscosity {
+public:
+    explicit ImplicitViscosity(const SolutionSettings& settings) : solver_(settings) {}
+    // u* for the fluid particles (others untouched): `velocity` holds u^n, `acceleration` the explicit a_i.
+    // Returns the worst of the D solves.
+    SolveResult predict(const ParticleView<D>& p, const MpsConstants& c, const BoxWalls<D>& walls, double dt,
+                        const std::vector<Vec<D>>& acceleration, std::vector<Vec<D>>& uStar);
+
+private:
+    SymmetricSolver solver_;
+    std::vector<int> row_, particle_;
+    Eigen::SparseMatrix<double> A_;
+    Eigen::VectorXd b_, x_;
+};
+
+extern template class ImplicitViscosity<2>;
+extern template class ImplicitViscosity<3>;
+
+} // namespace mmps
