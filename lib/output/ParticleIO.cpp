@@ -283,10 +283,14 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
             throw InputError(file, "kind", 0, "particle " + std::to_string(ps.id[i]) + " has kind " +
                                                   std::to_string(ps.kind[i]) + "; expected 0, 1 or 2");
     }
-    if (time) {
-        *time = 0;
-        if (vtkDataArray* t = grid->GetFieldData()->GetArray("TimeValue")) *time = t->GetTuple1(0);
+    double t = 0;
+    if (vtkDataArray* a = grid->GetFieldData()->GetArray("TimeValue")) {
+        // An empty TimeValue crashed here (found by tests/fuzz/fuzzVtu).
+        if (a->GetNumberOfTuples() < 1 || !std::isfinite(a->GetTuple1(0)))
+            throw InputError(file, "TimeValue", 0, "field array is empty or not a finite time");
+        t = a->GetTuple1(0);
     }
+    if (time) *time = t;
     return ps;
 }
 

@@ -118,6 +118,7 @@ meshio.write(\"0/particles.vtu\", m)"'
 expect_case mmpsSolver vtuUnknownType 0/particles.vtu "unknown type 'Float45'" 'sed -i "s/type=\"Float64\" Name=\"TimeValue\"/type=\"Float45\" Name=\"TimeValue\"/" 0/particles.vtu'
 expect mmpsSolver controlCharacter constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\0377\0000\n' "YAML syntax error"
 expect_case mmpsSolver vtuHeaderType 0/particles.vtu "corrupt compression header" 'sed -i "s/header_type=\"UInt64\"/headerWtype=\"UInt64\"/" 0/particles.vtu'
+expect_case mmpsSolver vtuEmptyTime 0/particles.vtu "TimeValue" 'sed -i "s/Name=\"TimeValue\" NumberOfTuples=\"1\"/Name=\"TimeValue\" NumberOfTuples=\"0\"/" 0/particles.vtu'
 expect mmpsSolver complexKey system/mpsSchemes - 'reGradient: 2.1\ncollision:\n  enabled: true\n? alpha: 0\n  epsilon: 0.2\n' "a key must be a plain name"
 echo "$fails failures"
 [ $fails -eq 0 ]
