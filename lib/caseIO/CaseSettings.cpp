@@ -4,6 +4,7 @@
 #include "core/Error.hpp"
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 namespace mmps {
@@ -165,6 +166,77 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     return s;
 }
 
+namespace {
+// regions: {type: bubbleLattice, min, max, counts, radius, radiusJitter, positionJitter, seed, minGap, phase}:
+// counts[0] x counts[1] (x counts[2]) circles (spheres in 3D) on the lattice of cells that splits [min, max],
+// each shifted from its cell centre by up to positionJitter times the cell size per axis and of radius
+// radius (1 + radiusJitter u), u uniform in [-1, 1], drawn from a Mersenne twister seeded by `seed` (the same
+// bubbles on every machine). A draw that comes closer than minGap l0 to another bubble
+// or to the sides of [min, max] is drawn again (paper section 3.5: 36 bubbles, shifts and radii within +-50 %).
+std::vector<Region> bubbleLattice(const DictEntry& e, const GenerateSettings& g, const PhysicalProperties* physics) {
+    e.allowKeys({"type", "min", "max", "counts", "radius", "radiusJitter", "positionJitter", "seed", "minGap", "phase", "velocity"});
+    const int D = g.dimension;
+    const std::string dimName = "the case is " + std::to_string(D) + "D";
+    const std::vector<double> lo = vectorOfDim(e.at("min"), D, dimName), hi = vectorOfDim(e.at("max"), D, dimName);
+    const std::vector<double> countsValue = vectorOfDim(e.at("counts"), D, dimName);
+    std::vector<int> counts(D);
+    for (int k = 0; k < D; ++k) {
+        if (!(hi[k] > lo[k])) e.at("max").fail("expected max > min in every component");
+        counts[k] = int(countsValue[k]);
+        if (counts[k] < 1 || counts[k] != countsValue[k]) e.at("counts").fail("expected positive whole numbers of bubbles per axis");
+    }
+    const double radius = positive(e, "radius");
+    const double radiusJitter = e.get("radiusJitter", 0.0), positionJitter = e.get("positionJitter", 0.0);
+    if (!(radiusJitter >= 0 && radiusJitter < 1)) e.at("radiusJitter").fail("expected a fraction in [0, 1)");
+    if (!(positionJitter >= 0 && positionJitter <= 1)) e.at("positionJitter").fail("expected a fraction in [0, 1]");
+    const int seed = e.get("seed", 1);
+    const double gap = e.get("minGap", 2.0) * g.spacing;
+    std::mt19937 gen{static_cast<std::uint32_t>(seed)};
+    auto uniform = [&] { return (double(gen()) + 0.5) / 4294967296.0 * 2.0 - 1.0; };  // [-1, 1], exact everywhere
+    std::vector<Region> out;
+    int index[3] = {0, 0, 0};
+    const int total = counts[0] * counts[1] * (D == 3 ? counts[2] : 1);
+    for (int b = 0; b < total; ++b) {
+        index[0] = b % counts[0], index[1] = (b / counts[0]) % counts[1], index[2] = D == 3 ? b / (counts[0] * counts[1]) : 0;
+        Region r;
+        r.type = D == 2 ? "circle" : "sphere";
+        r.where = e.path() + " bubble " + std::to_string(b);
+        r.line = e.line();
+        bool placed = false;
+        for (int attempt = 0; attempt < 1000 && !placed; ++attempt) {
+            r.centre.assign(D, 0.0);
+            for (int k = 0; k < D; ++k) {
+                const double cell = (hi[k] - lo[k]) / counts[k];
+                r.centre[k] = lo[k] + (index[k] + 0.5) * cell + positionJitter * cell * uniform();
+            }
+            r.radius = radius * (1 + radiusJitter * uniform());
+            placed = true;
+            for (int k = 0; k < D && placed; ++k)
+                placed = r.centre[k] - r.radius >= lo[k] + gap && r.centre[k] + r.radius <= hi[k] - gap;
+            for (const Region& o : out) {
+                if (!placed) break;
+                double d2 = 0;
+                for (int k = 0; k < D; ++k) d2 += (r.centre[k] - o.centre[k]) * (r.centre[k] - o.centre[k]);
+                placed = std::sqrt(d2) >= r.radius + o.radius + gap;
+            }
+        }
+        if (!placed)
+            e.fail("cannot place bubble " + std::to_string(b) + " at least minGap l0 from the others and the walls in 1000 draws; "
+                   "lower radius, radiusJitter or positionJitter, or give the lattice more room");
+        out.push_back(r);
+    }
+    const DictEntry ph = e.at("phase");
+    const std::string name = ph.asString();
+    const int phase = physics ? physics->phaseIndex(name) : -1;
+    if (physics && phase < 0) ph.fail("unknown phase '" + name + "'; phases are defined in constant/physicalProperties");
+    for (Region& r : out) {
+        r.phase = phase;
+        r.velocity = e.has("velocity") ? vectorOfDim(e.at("velocity"), D, dimName) : std::vector<double>(D, 0.0);
+    }
+    return out;
+}
+} // namespace
+
 GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProperties* physics) {
     const DictEntry d = readDictionary(caseDir, "system/generateDict");
     d.allowKeys({"spacing", "domain", "boundary", "regions"});
@@ -206,8 +278,12 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
         Region r;
         r.where = e.path();
         r.line = e.line();
-        r.type = e.at("type").asChoice({"box", "circle", "sphere", "cylinder"});
+        r.type = e.at("type").asChoice({"box", "circle", "sphere", "cylinder", "bubbleLattice"});
         const std::string dimName = std::to_string(g.dimension) + "D";
+        if (r.type == "bubbleLattice") {
+            for (Region& b : bubbleLattice(e, g, physics)) g.regions.push_back(b);
+            continue;
+        }
         std::vector<double> lo(g.dimension), hi(g.dimension); // bounding box, for the inside-domain check
         if (r.type == "box") {
             e.allowKeys({"type", "min", "max", "phase", "velocity", "empty"});

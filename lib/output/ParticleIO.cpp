@@ -191,7 +191,13 @@ void checkVtuStructure(const std::string& file) {
         if (blockSize == 0 || lastSize > blockSize || blocks > bytes) bad(label + " has a corrupt compression header");
         const std::vector<std::uint64_t> all = words(3 + std::size_t(blocks));
         std::uint64_t total = 0;
-        for (std::size_t k = 3; k < all.size(); ++k) total += all[k];
+        for (std::size_t k = 3; k < all.size(); ++k) {
+            total += all[k];
+            // No compressor inflates a block by more than about 8000 (LZMA; zlib 1032): a larger declared size is
+            // a corrupt header that would make VTK allocate it (a 550 GB request was found by fuzzVtu).
+            const std::uint64_t size = k + 1 == all.size() && lastSize > 0 ? lastSize : blockSize;
+            if (size > 8000 * all[k] + 4096) bad(label + " declares a block larger than its compressed data can hold");
+        }
         if (total > bytes) bad(label + " declares more compressed data than it holds");
     };
     // Every DataArray: a known type and format, and a sane component count.

@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <regex>
+
 using namespace mmps;
 using mmps::test::CaseFixture;
 
@@ -119,4 +122,42 @@ TEST_CASE("dictionary errors name file, key and what was expected", "[unit][dict
             CHECK(contains(e.what(), "system/mpsSolution: file not found"));
         }
     }
+}
+
+TEST_CASE("bubbleLattice regions: reproducible, inside the lattice box, never closer than minGap", "[unit][dictionary]") {
+    auto files = test::damBreakDictionaries();
+    files["constant/physicalProperties"] =
+        "gravity: [0, -9.81]\nphases:\n  heavy: {rho: 1000, mu: 0.007}\n  light: {rho: 800, mu: 0.0065}\n";
+    const std::string lattice =
+        "spacing: 0.25e-3\ndomain: {min: [0, 0], max: [0.0266, 0.0266]}\nregions:\n"
+        "  - {type: box, min: [0, 0], max: [0.0266, 0.0266], phase: heavy}\n"
+        "  - {type: bubbleLattice, min: [0, 0], max: [0.0266, 0.0181], counts: [6, 6], radius: 1.0e-3,\n"
+        "     radiusJitter: 0.5, positionJitter: 0.5, seed: SEED, minGap: 1.0, phase: light}\n";
+    auto read = [&](const std::string& seed) {
+        files["system/generateDict"] = std::regex_replace(lattice, std::regex("SEED"), seed);
+        CaseFixture c(files);
+        return readCase(c.dir()).generate.regions;
+    };
+    const auto a = read("2013"), b = read("2013"), other = read("7");
+    REQUIRE(a.size() == 37);  // the box and 36 circles
+    const double gap = 1.0 * 0.25e-3;
+    bool differs = false;
+    for (std::size_t i = 1; i < a.size(); ++i) {
+        CHECK(a[i].type == "circle");
+        CHECK(a[i].phase == 1);
+        CHECK(a[i].centre == b[i].centre);  // same seed, same bubbles
+        CHECK(a[i].radius == b[i].radius);
+        differs = differs || a[i].centre != other[i].centre;
+        CHECK(a[i].radius >= 0.5e-3);
+        CHECK(a[i].radius <= 1.5e-3);
+        for (int k = 0; k < 2; ++k) {
+            CHECK(a[i].centre[k] - a[i].radius >= -1e-12 + gap);
+            CHECK(a[i].centre[k] + a[i].radius <= (k == 0 ? 0.0266 : 0.0181) - gap + 1e-12);
+        }
+        for (std::size_t j = 1; j < i; ++j) {
+            const double d = std::hypot(a[i].centre[0] - a[j].centre[0], a[i].centre[1] - a[j].centre[1]);
+            CHECK(d >= a[i].radius + a[j].radius + gap - 1e-12);
+        }
+    }
+    CHECK(differs);  // another seed, other bubbles
 }
