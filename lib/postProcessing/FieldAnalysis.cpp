@@ -115,7 +115,7 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
         double sigma = 0;
         for (const SurfaceTensionPair& st : phys.surfaceTension)
             if ((st.phaseA == phase && st.phaseB == other) || (st.phaseB == phase && st.phaseA == other)) sigma = st.sigma;
-        r.theory = r.radius > 0 ? (D - 1) * sigma / r.radius : nan;
+        r.theory = r.radius > 0 && other >= 0 ? (D - 1) * sigma / r.radius : nan;  // no shell: no theory
         out.push_back(r);
     }
     return out;

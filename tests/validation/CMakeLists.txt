@@ -43,8 +43,9 @@ add_test(NAME stabilityDensityRatio1000 COMMAND ${stab} risingBubble2D 0.04 1.0 
 # Bo = 200 coalescence (sigma 1.96) at l0 = 0.02, to t = 0.5 (t (g/R)^1/2 = 5, past the coalescence).
 add_test(NAME stabilityCoalescenceBo200 COMMAND ${stab} coaxialCoalescence2D 0.02 0.5
          constant/physicalProperties:surfaceTension/0/sigma=1.96 -- -volume 0.02)
-# The Re = 35843 bubble (highReBubble2D) is not in this version.
-set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 PROPERTIES LABELS stability TIMEOUT 900
+# The Re = 35843 bubble (water/air, density ratio 1000) at the template's l0 = R/10, to t = 0.3 s (past the breakup).
+add_test(NAME stabilityHighRe COMMAND ${stab} highReBubble2D 2.54e-3 0.3 -- -volume 0.02)
+set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 stabilityHighRe PROPERTIES LABELS stability TIMEOUT 900
                      ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
