@@ -373,8 +373,8 @@ ControlSettings readControlDict(const std::string& caseDir) {
     c.stopAt = d.getChoice("stopAt", c.stopAt, {"endTime", "writeNow"});
     if (d.has("writeFields")) {
         const DictEntry w = d.at("writeFields");
-        if (!w.isSequence()) w.fail("expected a list of field names, e.g. [vorticity]");
-        for (std::size_t k = 0; k < w.size(); ++k) c.writeFields.push_back(w[k].asChoice({"vorticity"}));
+        if (!w.isSequence()) w.fail("expected a list of field names, e.g. [vorticity, density]");
+        for (std::size_t k = 0; k < w.size(); ++k) c.writeFields.push_back(w[k].asChoice({"vorticity", "density"}));
     }
     c.maxSpeedRatio = d.get("maxSpeedRatio", c.maxSpeedRatio);
     if (!(c.maxSpeedRatio == 0 || c.maxSpeedRatio >= 1)) d.at("maxSpeedRatio").fail("expected 0 (no speed guard) or a number >= 1");

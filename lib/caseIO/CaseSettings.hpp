@@ -42,7 +42,8 @@ struct ControlSettings {
     // Divergence guard: the run ends (last good and failing states written) when |u|max exceeds maxSpeedRatio
     // times the physical speed bound sqrt(2 dP / rho_max); 0 switches the guard off.
     double maxSpeedRatio = 10;
-    // Extra point fields in T/particles.vtu on request: vorticity (2D: the z component; 3D: vorticityX/Y/Z).
+    // Extra point fields in T/particles.vtu on request: vorticity (2D: the z component; 3D: vorticityX/Y/Z) and
+    // density (the smoothed density of Eq. 3; written anyway when density smoothing runs).
     std::vector<std::string> writeFields;
 };
 

@@ -471,7 +471,9 @@ void SemiImplicitSolver<D>::write() const {
     ExtraFields extra;
     if (n_.size() == ps_.size()) extra["numberDensity"] = &n_;
     if (surface_.size() == ps_.size() && models_.freeSurface) extra["freeSurface"] = &surface;
-    if (models_.densitySmoothing) extra["density"] = &rho_;
+    bool densityRequested = false;
+    for (const std::string& f : s_.control.writeFields) densityRequested = densityRequested || f == "density";
+    if ((models_.densitySmoothing || densityRequested) && rho_.size() == ps_.size()) extra["density"] = &rho_;
     if (models_.surfaceTension && curvature_.kappa.size() == ps_.size()) extra["curvature"] = &curvature_.kappa;
     std::vector<std::vector<double>> vorticity;
     for (const std::string& f : s_.control.writeFields)
