@@ -130,9 +130,13 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         surfaceTension_.sigma[st.phaseA * phases + st.phaseB] = st.sigma;
         surfaceTension_.sigma[st.phaseB * phases + st.phaseA] = st.sigma;
         models_.surfaceTension = true;
-        // Brackbill et al. (1992) capillary limit: dt <= sqrt((rho_a + rho_b) l0^3 / (4 pi sigma)).
-        const double rhoSum = s_.physics.phases[st.phaseA].rho + s_.physics.phases[st.phaseB].rho;
-        const double dtc = std::sqrt(rhoSum * l0 * l0 * l0 / (4.0 * M_PI * st.sigma));
+        // Brackbill et al. (1992) capillary limit, dt <= sqrt(rho_avg l0^3 / (2 pi sigma)), with rho_avg the mean
+        // density of the pair. Eq. (14) divides the force by each particle's own (smoothed) density, which on
+        // the light side of the band comes down to the light phase's, so the lighter density stands in for the
+        // mean: dt <= sqrt(rho_light l0^3 / (2 pi sigma)). With the mean, water/air at l0 = 2.54 mm (dt 1e-3)
+        // diverged within ten steps; with the lighter density (dt 1.9e-4) it runs.
+        const double rhoLight = std::min(s_.physics.phases[st.phaseA].rho, s_.physics.phases[st.phaseB].rho);
+        const double dtc = std::sqrt(rhoLight * l0 * l0 * l0 / (2.0 * M_PI * st.sigma));
         capillaryTimeStep_ = capillaryTimeStep_ > 0 ? std::min(capillaryTimeStep_, dtc) : dtc;
     }
     if (models_.surfaceTension) {
