@@ -27,9 +27,9 @@ for t in $targets; do
   echo "== $t: $seconds s from $(ls "$corpus" | wc -l) seeds"
   # VTK's XML reader leaks a few arrays on some malformed files (inside libvtkIOXML, not in mmps): leak checks
   # are off for the VTU target so that the fuzzer goes on looking for crashes.
-  extra=(); [ "$t" = fuzzVtu ] && extra=(-detect_leaks=0)
+  extra=(); asan=""; [ "$t" = fuzzVtu ] && extra=(-detect_leaks=0) && asan="detect_leaks=0"
   set +e
-  "$build/bin/$t" "$found" "$corpus" "${extra[@]}" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
+  ASAN_OPTIONS="$asan" "$build/bin/$t" "$found" "$corpus" "${extra[@]}" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
      -artifact_prefix="$results/$t-" -print_final_stats=1 2>&1 | tail -n 25 | tee "$results/$t.log"
   rc=${PIPESTATUS[0]}
   set -e
