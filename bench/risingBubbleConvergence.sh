@@ -4,11 +4,11 @@
 # v_max1 = 0.2524, v_max2 = 0.2434). Writes
 #   spacing,viscosity,particles,steps,wall_time_s,cpu_time_s,err_yc3,err_vmax1,err_vmax2,err_t_vmax1,v_c_L1,area_change
 # as CSV and a log-log PNG of |error| against CPU time.
-#   bench/risingBubbleConvergence.sh [SPACINGS="0.04 0.033 0.025 0.02"] [SCHEMES="explicit implicit"] [OUT=bench/results/risingBubbleConvergence.csv]
+#   bench/risingBubbleConvergence.sh [SPACINGS="0.04 0.03125 0.025 0.02"] [SCHEMES="explicit implicit"] [OUT=bench/results/risingBubbleConvergence.csv]
 # About 20 minutes on 2 cores. Run nothing else meanwhile: the timings are the point.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-spacings="${1:-0.04 0.033 0.025 0.02}"
+spacings="${1:-0.04 0.03125 0.025 0.02}"  # whole numbers of spacings across the 1 x 2 box
 schemes="${2:-explicit implicit}"
 out="${3:-$root/bench/results/risingBubbleConvergence.csv}"
 . "$root/etc/bashrc"
@@ -23,7 +23,15 @@ for spacing in $spacings; do
     cp -r "$root/caseTemplates/risingBubble2D" "$c"
     mmpsDictionary -case "$c" system/generateDict -entry spacing -set "$spacing" > /dev/null
     printf 'viscosity: {scheme: %s}\n' "$scheme" >> "$c/system/mpsSchemes"
-    ( "$c/Allrun" > "$c/log.Allrun" 2>&1; times > "$c/times.txt" ) || { echo "l0 = $spacing $scheme: Allrun failed"; tail -3 "$c/log.Allrun"; continue; }
+    status=0
+    # CPU time of the whole Allrun (user + system of all its threads), from the subshell's times
+    ( status=0; "$c/Allrun" > "$c/log.Allrun" 2>&1 || status=$?; times > "$c/times.txt"; exit $status ) || status=$?
+    if [ $status -ne 0 ] || [ ! -f "$c/postProcessing/validation.csv" ]; then
+      # A run that diverged is a result too: its row says where it stopped.
+      echo "l0 = $spacing $scheme: the run failed: $(grep -h 'error' "$c/log.mmpsSolver" | tail -1 | cut -c1-160)"
+      echo "$spacing,$scheme failed at t = $(grep -ho 'at t = [0-9.e-]*' "$c/log.mmpsSolver" | tail -1 | sed 's/at t = //'),,,,,,,,,," >> "$out"
+      continue
+    fi
     IFS=, read -r particles _ steps wall _ < <(tail -n 1 "$c/postProcessing/solverPerformance.csv")
     cpu=$(awk 'NR==2 {split($1,u,"m"); split($2,s,"m"); print u[1]*60+u[2]+s[1]*60+s[2]}' "$c/times.txt" | tr -d s)
     python3 - "$c" "$spacing" "$scheme" "$particles" "$steps" "$wall" "$cpu" >> "$out" <<'PY'
@@ -40,7 +48,7 @@ done
 python3 - "$out" <<'PY'
 import csv, sys
 import matplotlib; matplotlib.use("Agg"); import matplotlib.pyplot as plt
-rows = list(csv.DictReader(open(sys.argv[1])))
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["viscosity"] in ("explicit", "implicit")]
 fig, axes = plt.subplots(1, 3, figsize=(13, 4))
 for ax, key, title in zip(axes, ("err_yc3", "err_vmax1", "err_vmax2"), ("y_c(3)", "v_max1", "v_max2")):
     for scheme, style in (("explicit", "o-"), ("implicit", "s--")):

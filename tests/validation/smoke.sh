@@ -7,7 +7,7 @@
 set -euo pipefail
 root="$1"; c="$2/smoke"
 . "$root/etc/bashrc"
-rm -rf "$c"; cp -r "$root/caseTemplates/risingBubble2D" "$c"
+mkdir -p "$2"; rm -rf "$c"; cp -r "$root/caseTemplates/risingBubble2D" "$c"
 mmpsDictionary -case "$c" system/generateDict -entry spacing -set 0.04 > /dev/null
 mmpsDictionary -case "$c" system/controlDict -entry endTime -set 0.1 > /dev/null
 cat > "$c/system/controlDict" <<'DICT'
