@@ -2,10 +2,13 @@
 // particle sets with known answers.
 #include "postProcessing/FieldAnalysis.hpp"
 #include "postProcessing/FunctionObjects.hpp"
+#include "core/Error.hpp"
+#include "output/ParticleIO.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
 using namespace mmps;
@@ -139,4 +142,28 @@ TEST_CASE("density profile of the separated state equals the separated profile",
         CHECK(p.separated[b] == Approx(b < 10 ? 1000 : 1));
         CHECK(p.particles[b] == m);
     }
+}
+
+TEST_CASE("post-processing errors name the phase or the missing time directories", "[fieldAnalysis]") {
+    const PhysicalProperties phys = twoPhases(1000, 1, 0.07, {0, -9.81});
+    CHECK(dispersedPhase(phys, "", "option -phase") == 1);  // the lightest
+    CHECK(dispersedPhase(phys, "liquid", "option -phase") == 0);
+    try {
+        dispersedPhase(phys, "oil", "option -phase");
+        FAIL("no error for an unknown phase");
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        CHECK(m.find("option -phase") != std::string::npos);
+        CHECK(m.find("'oil'") != std::string::npos);
+        CHECK(m.find("liquid, gas") != std::string::npos);
+    }
+    const std::string empty = (std::filesystem::temp_directory_path() / "mmpsNoTimes").string();
+    std::filesystem::create_directories(empty);
+    try {
+        selectTimes(empty, "");
+        FAIL("no error for a case without time directories");
+    } catch (const InputError& e) {
+        CHECK(std::string(e.what()).find("has no time directory") != std::string::npos);
+    }
+    std::filesystem::remove_all(empty);
 }

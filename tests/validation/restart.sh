@@ -3,7 +3,8 @@
 #  A  one uninterrupted run;
 #  B  run to t = 0.1 (a write time), then startFrom: latestTime with endTime 0.4;
 #  C  a run stopped by SIGTERM part-way (it writes the current time and exits 0), then restarted;
-#  D  a run told to stop by editing controlDict (stopAt: writeNow), and one whose endTime is cut during the run;
+#  D  a run told to stop by editing controlDict (stopAt: writeNow), and one whose writeInterval and endTime are
+#     edited during the run;
 #  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so.
 # B and C must reproduce A bit for bit at t = 0.4: every particle array, and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -83,11 +84,14 @@ set_entry "$work/D" startFrom latestTime
 mmpsSolver -case "$work/D" > "$work/D/log.2" 2>&1 &
 pid=$!
 for _ in $(seq 600); do grep -q "kernel" "$work/D/log.2" 2>/dev/null && break; sleep 0.05; done
+set_entry "$work/D" writeInterval 0.05
 set_entry "$work/D" endTime 0.25
 wait $pid || fail "D: the run with the endTime edit failed"
 grep -q "endTime 0.4 -> 0.25" "$work/D/log.2" || fail "D: the endTime edit was not logged"
 last=$(ls "$work/D" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
 [ "$last" = "0.25" ] || fail "D: the run ended at $last, expected the edited endTime 0.25"
+grep -q "writeInterval 0.1 -> 0.05" "$work/D/log.2" || fail "D: the writeInterval edit was not logged"
+[ -f "$work/D/0.15/particles.vtu" ] && [ -f "$work/D/0.2/particles.vtu" ] || fail "D: no 0.15/ and 0.2/ after writeInterval 0.05"
 
 # E: an incomplete latest time directory is skipped with a message
 cp -r "$work/B" "$work/E"
