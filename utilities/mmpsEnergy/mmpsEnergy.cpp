@@ -31,7 +31,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
                     e.potential, e.total, e.lowest, rate);
     }
     const std::string file = writePostProcessingCsv(caseDir, "energy", energyCsvHeader(), rows.str());
-    std::printf("  wrote %s (%zu times; energies per unit depth in 2D)\n", file.c_str(), times.size());
+    std::printf("  wrote %s (%zu times%s)\n", file.c_str(), times.size(), D == 2 ? "; energies per unit depth" : "");
     return 0;
 }
 
