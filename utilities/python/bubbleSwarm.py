@@ -109,17 +109,8 @@ def main():
     ax.set_title("density profile (Fig. 26)")
     fig.tight_layout(), fig.savefig(os.path.join(out, "swarm_density.png"), dpi=110), plt.close(fig)
     want = [float(s) for s in a.snapshots.split(",") if s.strip()]
-    written = mp.list_times(a.case)
-    fig, axs = plt.subplots(1, len(want), figsize=(3 * len(want), 3.3), squeeze=False)
-    for ax, tw in zip(axs[0], want):
-        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
-        s = mp.read_time(a.case, name)
-        fl = s["kind"] == mp.KIND_FLUID
-        x, ph = s["points"][fl], s["phase"][fl]
-        ax.scatter(x[ph == 0, 0], x[ph == 0, 1], s=0.2, c="tab:blue")
-        ax.scatter(x[ph == 1, 0], x[ph == 1, 1], s=0.2, c="tab:orange")
-        ax.set_aspect("equal"), ax.set_xticks([]), ax.set_yticks([]), ax.set_title(f"t = {ts:g} s")
-    fig.tight_layout(), fig.savefig(os.path.join(out, "swarm_snapshots.png"), dpi=110), plt.close(fig)
+    mp.plot_phase_snapshots(a.case, want, os.path.join(out, "swarm_snapshots.png"), lambda ts: f"t = {ts:g} s",
+                            panel=(3, 3.3), colour="tab:orange")
     print(f"written {out}/swarm_energy.png, swarm_bubbles.png, swarm_density.png, swarm_snapshots.png, validation.csv")
 
 

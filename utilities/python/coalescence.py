@@ -71,20 +71,8 @@ def main():
     fig.savefig(os.path.join(out, "coalescence_velocity.png"), dpi=110)
     plt.close(fig)
     want = [float(s) for s in a.snapshots.split(",") if s.strip()]
-    written = mp.list_times(a.case)
-    fig, axs = plt.subplots(1, len(want), figsize=(2.4 * len(want), 3.8), squeeze=False)
-    for ax, tw in zip(axs[0], want):
-        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
-        s = mp.read_time(a.case, name)
-        fl = s["kind"] == mp.KIND_FLUID
-        x, ph = s["points"][fl], s["phase"][fl]
-        gas = ph == np.bincount(ph).argmin()
-        ax.scatter(x[~gas, 0], x[~gas, 1], s=0.1, c="tab:blue")
-        ax.scatter(x[gas, 0], x[gas, 1], s=0.1, c="tab:red")
-        ax.set_aspect("equal"), ax.set_xticks([]), ax.set_title(f"t* = {ts * np.sqrt(a.g / a.radius):.2f}")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "coalescence_snapshots.png"), dpi=110)
-    plt.close(fig)
+    mp.plot_phase_snapshots(a.case, want, os.path.join(out, "coalescence_snapshots.png"),
+                            lambda ts: f"t* = {ts * np.sqrt(a.g / a.radius):.2f}", panel=(2.4, 3.8), dot=0.1, ticks=True)
     print(f"written {out}/coalescence.csv, coalescence_velocity.png, coalescence_snapshots.png")
 
 

@@ -93,17 +93,7 @@ def main():
     fig.suptitle("High-Re bubble (Re = 35843): top and axis thickness (paper Fig. 18)")
     fig.tight_layout(), fig.savefig(os.path.join(out, "highReBubble.png"), dpi=110), plt.close(fig)
     want = [float(s) for s in a.snapshots.split(",") if s.strip()]
-    fig, axs = plt.subplots(1, len(want), figsize=(2.6 * len(want), 3.4), squeeze=False)
-    for axx, tw in zip(axs[0], want):
-        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
-        s = mp.read_time(a.case, name)
-        fl = s["kind"] == mp.KIND_FLUID
-        x, ph = s["points"][fl], s["phase"][fl]
-        gas = ph == np.bincount(ph).argmin()
-        axx.scatter(x[~gas, 0], x[~gas, 1], s=0.2, c="tab:blue")
-        axx.scatter(x[gas, 0], x[gas, 1], s=0.2, c="tab:red")
-        axx.set_aspect("equal"), axx.set_xticks([]), axx.set_yticks([]), axx.set_title(f"t = {ts:g} s")
-    fig.tight_layout(), fig.savefig(os.path.join(out, "highReBubble_snapshots.png"), dpi=110), plt.close(fig)
+    mp.plot_phase_snapshots(a.case, want, os.path.join(out, "highReBubble_snapshots.png"), lambda ts: f"t = {ts:g} s")
     print(f"written {out}/highReBubble.csv, highReBubble.png, highReBubble_snapshots.png")
 
 

@@ -184,6 +184,30 @@ def read_validation(case_dir):
             raise PostError(f"{path}: non-numeric entry ({e})")
 
 
+def plot_phase_snapshots(case_dir, wanted, path, title, panel=(2.6, 3.4), dot=0.2, colour="tab:red", ticks=False):
+    """One panel per wanted time (the nearest written time): the fluid particles, the phase with the fewest
+    particles (the dispersed one) in `colour`, the others blue. title(t) gives each panel's title. Writes path."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    written = list_times(case_dir)
+    fig, axs = plt.subplots(1, len(wanted), figsize=(panel[0] * len(wanted), panel[1]), squeeze=False)
+    for ax, tw in zip(axs[0], wanted):
+        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
+        s = read_time(case_dir, name)
+        fl = s["kind"] == KIND_FLUID
+        x, ph = s["points"][fl], s["phase"][fl]
+        dispersed = ph == np.bincount(ph).argmin()
+        ax.scatter(x[~dispersed, 0], x[~dispersed, 1], s=dot, c="tab:blue")
+        ax.scatter(x[dispersed, 0], x[dispersed, 1], s=dot, c=colour)
+        ax.set_aspect("equal"), ax.set_xticks([]), ax.set_title(title(ts))
+        if not ticks:
+            ax.set_yticks([])
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def rel_error(value, reference):
     """(value - reference)/reference (NaN stays NaN, so that it fails a check), None where the reference is 0
     or unknown."""
