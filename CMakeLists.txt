@@ -11,7 +11,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(MMPS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MMPS_SANITIZE)
   # Undefined behaviour aborts (no recovery), so that a finding fails its test.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined> $<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=undefined>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fno-omit-frame-pointer>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -42,19 +43,31 @@ if(NOT MMPS_GIT_REVISION)
 endif()
 configure_file(lib/core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
 
+# The CUDA backend, where nvcc is found (lib/backends/cuda). Left out of the sanitizer and fuzzer builds,
+# which instrument the host code only.
+option(MMPS_CUDA "Build the CUDA backend where nvcc is found" ON)
+set(MMPS_HAVE_CUDA OFF)
+if(MMPS_CUDA AND NOT MMPS_SANITIZE AND NOT MMPS_FUZZ)
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT CMAKE_CUDA_HOST_COMPILER)
+      set(CMAKE_CUDA_HOST_COMPILER ${CMAKE_CXX_COMPILER})
+    endif()
+    enable_language(CUDA)
+    find_package(CUDAToolkit REQUIRED)
+    set(MMPS_HAVE_CUDA ON)
+  endif()
+endif()
+if(MMPS_HAVE_CUDA)
+  message(STATUS "mmps: nvcc found, building the CUDA backend (sm_90 + PTX)")
+else()
+  message(STATUS "mmps: CPU backend only (no nvcc, or MMPS_CUDA off, or a sanitizer/fuzzer build)")
+endif()
+
 add_subdirectory(lib)
 add_subdirectory(app)
 add_subdirectory(utilities)
-
-# The per-particle kernels compiled by nvcc: proves they are ready for the CUDA backend.
-include(CheckLanguage)
-check_language(CUDA)
-if(CMAKE_CUDA_COMPILER)
-  enable_language(CUDA)
-  add_subdirectory(lib/backends/cuda)
-else()
-  message(STATUS "mmps: nvcc not found, the CUDA kernel check is skipped")
-endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -20,4 +20,12 @@ target_include_directories(mmpsLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BI
                                    PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mmpsLib PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp ${VTK_LIBRARIES}
                               PRIVATE ${SUITESPARSE_LIBRARIES})
-target_compile_options(mmpsLib PRIVATE -Wall -Wextra)
+target_compile_options(mmpsLib PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra>)
+if(MMPS_HAVE_CUDA)
+  add_subdirectory(backends/cuda)
+  target_sources(mmpsLib PRIVATE $<TARGET_OBJECTS:mmpsCuda>)
+  target_link_libraries(mmpsLib PUBLIC CUDA::cudart_static)
+  target_compile_definitions(mmpsLib PUBLIC MMPS_HAVE_CUDA=1)
+else()
+  target_sources(mmpsLib PRIVATE backends/cuda/NoDevice.cpp)
+endif()

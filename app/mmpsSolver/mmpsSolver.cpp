@@ -5,6 +5,7 @@
 #include "core/Log.hpp"
 #include "output/ParticleIO.hpp"
 #include "output/RunState.hpp"
+#include "backends/cuda/DeviceStep.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
 #include <cmath>
@@ -73,7 +74,10 @@ int solve(const CaseSettings& s) {
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
-    std::printf("  backend  cpu (OpenMP, %d threads)\n  models   %s\n", threads, solver.models().describe().c_str());
+    if (s.control.backend == "cuda")
+        std::printf("  backend  cuda (%s)\n  models   %s\n", s.control.backendDevice.c_str(), solver.models().describe().c_str());
+    else
+        std::printf("  backend  cpu (OpenMP, %d threads)\n  models   %s\n", threads, solver.models().describe().c_str());
     const MpsConstants& c = solver.constants();
     std::printf("  kernel   re = %.3g l0 (n0 = %.6g, N0 = %d), re_lap = %.3g l0 (n0 = %.6g, lambda = %.6g l0^2)\n\n",
                 c.reG / c.l0, c.n0G, c.neighboursG, c.reL / c.l0, c.n0L, c.lambdaL / (c.l0 * c.l0));
@@ -88,14 +92,20 @@ int main(int argc, char** argv) {
         const std::string caseDir = args.caseDir();
         printHeader("mmpsSolver", caseDir);
         // Read and check every dictionary (defaults go to the log) before anything is written.
-        const CaseSettings s = readCase(caseDir);
-        if (s.control.backend == "cuda")
+        CaseSettings s = readCase(caseDir);
+        // backend: cuda needs a device; auto takes one where present and says which.
+        std::string device;
+        const bool gpu = s.control.backend != "cpu" && cuda::deviceAvailable(device);
+        if (s.control.backend == "cuda" && !gpu)
             throw InputError("system/controlDict", "backend", 0,
-                             "'cuda' needs the CUDA backend, which this build does not have; use cpu or auto");
+                             "'cuda' needs a CUDA device, but " + device + "; use cpu, or auto (the GPU where present)");
+        if (s.control.backend == "auto")
+            log::info(gpu ? "  backend auto: CUDA device " + device : "  backend auto: " + device + "; running on the CPU");
+        s.control.backend = gpu ? "cuda" : "cpu";
+        s.control.backendDevice = device;
 #ifdef _OPENMP
         if (s.control.threads > 0) omp_set_num_threads(s.control.threads);
 #endif
-        if (s.control.backend == "auto") log::info("  backend auto: no CUDA backend in this build, running on the CPU");
         return s.generate.dimension == 2 ? solve<2>(s) : solve<3>(s);
     });
 }

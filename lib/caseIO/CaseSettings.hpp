@@ -29,7 +29,8 @@ struct ControlSettings {
     double writeInterval = 0;  // required, > 0: simulated time between written time directories
     double maxCourant = 0.2;   // dt <= maxCourant l0 / |u|max
     double maxDiffusion = 0.1; // dt <= maxDiffusion l0^2 / nu_max (explicit viscosity)
-    std::string backend = "cpu"; // cpu | cuda | auto
+    std::string backend = "cpu"; // cpu | cuda | auto (mmpsSolver resolves auto to cpu or cuda)
+    std::string backendDevice;   // the CUDA device's name, set by mmpsSolver
     int threads = 0;             // 0: all cores
     double logInterval = 2.0;    // wall seconds between progress lines
     std::vector<FunctionObject> functions;

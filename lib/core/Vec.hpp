@@ -5,8 +5,10 @@
 
 #if defined(__CUDACC__)
 #define MMPS_HD __host__ __device__ inline
+#define MMPS_HD_LAMBDA __host__ __device__  // [=] MMPS_HD_LAMBDA (int i) { ... }: one body for both launchers
 #else
 #define MMPS_HD inline
+#define MMPS_HD_LAMBDA
 #endif
 
 namespace mmps {

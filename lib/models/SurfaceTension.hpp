@@ -200,8 +200,40 @@ MMPS_HD Vec<D> surfaceTensionAcceleration(int i, const ParticleView<D>& p, const
 }
 
 // The curvature field of a step, in four per-particle passes launched by `forEach(n, f)` (the backend's
-// launcher): smoothed phase fractions (Eq. 16), contour normals (Eq. 17), contour curvature at the transition
-// particles (Eqs. 18-19), and its average across the interface.
+// launcher: OpenMP loops on the CPU, kernels on the GPU): smoothed phase fractions (Eq. 16), contour normals
+// (Eq. 17), contour curvature at the transition particles (Eqs. 18-19), and its average across the interface.
+// The arrays are raw pointers (host or device memory, as the launcher needs); fractions holds n * phases values.
+template <int D>
+struct CurvatureArrays {
+    double* fractions = nullptr;
+    Vec<D>* normal = nullptr;
+    char* transition = nullptr;
+    double* raw = nullptr;
+    double* kappa = nullptr;
+};
+
+template <int D, class ForEach>
+void computeCurvature(const ParticleView<D>& v, const SurfaceTensionTable& table, const SurfaceTensionParameters& sp,
+                      const CurvatureArrays<D>& a, ForEach&& forEach) {
+    const int n = v.n, phases = table.phases;
+    double* fractions = a.fractions;
+    Vec<D>* normal = a.normal;
+    char* transition = a.transition;
+    double* raw = a.raw;
+    double* kappa = a.kappa;
+    forEach(n, [=] MMPS_HD_LAMBDA(int i) { smoothedPhaseFractions(i, v, sp.rs, phases, fractions); });
+    forEach(n, [=] MMPS_HD_LAMBDA(int i) {
+        if (v.kind[i] == fluidKind) contourNormal(i, v, fractions, phases, sp.rFit, sp.minGradient, normal);
+        else normal[i] = Vec<D>::zero();
+    });
+    forEach(n, [=] MMPS_HD_LAMBDA(int i) {
+        transition[i] = v.kind[i] == fluidKind && inTransitionRegion(i, v, table, sp.re);
+        raw[i] = transition[i] ? contourCurvature(i, v, normal, sp.rFit) : 0.0;
+    });
+    forEach(n, [=] MMPS_HD_LAMBDA(int i) { kappa[i] = transition[i] ? averagedCurvature(i, v, transition, raw, sp.rFit) : 0.0; });
+}
+
+// The same on host arrays, sized here.
 template <int D>
 struct CurvatureField {
     std::vector<double> fractions, raw, kappa;
@@ -212,26 +244,13 @@ struct CurvatureField {
 template <int D, class ForEach>
 void computeCurvature(const ParticleView<D>& v, const SurfaceTensionTable& table, const SurfaceTensionParameters& sp,
                       CurvatureField<D>& field, ForEach&& forEach) {
-    const int n = v.n, phases = table.phases;
-    field.fractions.resize(std::size_t(n) * phases);
-    field.normal.resize(n), field.transition.assign(n, 0), field.raw.assign(n, 0.0), field.kappa.assign(n, 0.0);
-    double* fractions = field.fractions.data();
-    Vec<D>* normal = field.normal.data();
-    char* transition = field.transition.data();
-    double* raw = field.raw.data();
-    double* kappa = field.kappa.data();
-    forEach(n, [&](int i) { smoothedPhaseFractions(i, v, sp.rs, phases, fractions); });
-    forEach(n, [&](int i) {
-        if (v.kind[i] == fluidKind) contourNormal(i, v, fractions, phases, sp.rFit, sp.minGradient, normal);
-        else normal[i] = Vec<D>::zero();
-    });
-    forEach(n, [&](int i) {
-        transition[i] = v.kind[i] == fluidKind && inTransitionRegion(i, v, table, sp.re);
-        if (transition[i]) raw[i] = contourCurvature(i, v, normal, sp.rFit);
-    });
-    forEach(n, [&](int i) {
-        if (transition[i]) kappa[i] = averagedCurvature(i, v, transition, raw, sp.rFit);
-    });
+    const int n = v.n;
+    field.fractions.resize(std::size_t(n) * table.phases);
+    field.normal.resize(n), field.transition.resize(n), field.raw.resize(n), field.kappa.resize(n);
+    computeCurvature(v, table, sp,
+                     CurvatureArrays<D>{field.fractions.data(), field.normal.data(), field.transition.data(), field.raw.data(),
+                                        field.kappa.data()},
+                     forEach);
 }
 
 } // namespace mmps

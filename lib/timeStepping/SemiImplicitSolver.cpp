@@ -165,6 +165,40 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     if (models_.surfaceTension) cell = std::max({cell, surfaceParameters_.rs, surfaceParameters_.rFit});
     grid_ = std::make_unique<CellGrid<D>>(lo, hi, cell);
     updateMaterial();
+    if (s_.control.backend == "cuda") device_ = std::make_unique<cuda::DeviceStep<D>>(deviceSetup(), ps_);
+}
+
+// What the CUDA step needs from the case: the same constants and switches as the CPU step.
+template <int D>
+cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
+    cuda::DeviceStepSetup<D> d;
+    d.c = c_, d.walls = walls_, d.gravity = gravity_;
+    d.viscosity = models_.viscosity, d.implicitViscosity = models_.implicitViscosity;
+    d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
+    d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
+    d.stabilisingTerm = models_.stabilisingTerm, d.collision = models_.collision;
+    d.gamma = s_.schemes.gamma, d.densitySelfWeight = s_.schemes.densitySelfWeight;
+    d.surfaceCriterion = surfaceCriterion_, d.collisionParameters = collision_;
+    d.table = surfaceTension_, d.surface = surfaceParameters_;
+    for (const Phase& ph : s_.physics.phases) {
+        d.phaseRho.push_back(ph.rho), d.phaseMu.push_back(ph.mu);
+        if (ph.rho > d.wallRho) d.wallRho = ph.rho, d.wallMu = ph.mu;  // as updateMaterial()
+    }
+    d.soundSpeed = soundSpeed_;
+    const CellGridView<D>& g = grid_->view();
+    d.gridLower = g.origin, d.cellSize = g.cellSize;
+    for (int k = 0; k < D; ++k) d.gridUpper[k] = box_.upper[k] + (box_.wallLayers + 1) * c_.l0;
+    d.ppe = s_.solution, d.viscous = s_.viscositySolution;
+    return d;
+}
+
+// The device's particles and step fields on the host, and the host grid on their positions.
+template <int D>
+void SemiImplicitSolver<D>::syncFromDevice() {
+    if (!device_ || hostCurrent_) return;
+    device_->download(ps_, &n_, &rho_, models_.surfaceTension ? &curvature_.kappa : nullptr);
+    grid_->build(ps_.position);
+    hostCurrent_ = true;
 }
 
 template <int D>
@@ -275,7 +309,7 @@ void SemiImplicitSolver<D>::buildGrid(const char* stage) {
 template <int D>
 double SemiImplicitSolver<D>::stableTimeStep() const {
     const int n = int(ps_.size());
-    const double umax = std::sqrt(cpu::maxOver(n, [&](int i) { return norm2(ps_.velocity[i]); }));
+    const double umax = device_ ? device_->maxSpeed() : std::sqrt(cpu::maxOver(n, [&](int i) { return norm2(ps_.velocity[i]); }));
     const double l0 = c_.l0;
     double dt = s_.control.deltaT;
     if (umax > 0) dt = std::min(dt, s_.control.maxCourant * l0 / umax);
@@ -290,6 +324,7 @@ double SemiImplicitSolver<D>::stableTimeStep() const {
 
 template <int D>
 void SemiImplicitSolver<D>::advance(double dt) {
+    if (device_) return advanceOnDevice(dt);
     const auto t0 = Clock::now();
     const int n = int(ps_.size());
     {
@@ -337,12 +372,7 @@ void SemiImplicitSolver<D>::advance(double dt) {
         });
         if (implicit) {
             lastViscousSolve_ = implicitViscosity_->predict(v, c, walls, dt, explicitAcceleration_, uStar_);
-            if (!(lastViscousSolve_.residual <= 1.0))
-                throw SolverError("the implicit viscous step diverged at t = " + timeName(time_) + " (relative residual " +
-                                  std::to_string(lastViscousSolve_.residual) + "); reduce deltaT in system/controlDict");
-            if (!lastViscousSolve_.converged)
-                log::warning("implicit viscous step did not converge at t = " + timeName(time_) + ": residual " +
-                             std::to_string(lastViscousSolve_.residual) + "; raise viscosity.maxIter in system/mpsSolution");
+            checkViscousSolve();
         }
         for (int i = 0; i < n; ++i)
             if (ps_.kind[i] == fluidKind) ps_.position[i] += uStar_[i] * dt;
@@ -389,16 +419,7 @@ void SemiImplicitSolver<D>::advance(double dt) {
     {
         ScopedTimer t(timers_.ppeSolve);
         lastPpe_ = ppe_.solve(ps_.pressure);
-        // A residual above the right-hand side's norm (or NaN) is divergence, not slow convergence.
-        if (!(lastPpe_.residual <= 1.0))
-            throw SolverError("the pressure Poisson equation diverged at t = " + timeName(time_) + " (relative residual " +
-                              std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
-                              " iterations); reduce deltaT or maxCourant in system/controlDict, or try solver: CHOLMOD "
-                              "in system/mpsSolution");
-        if (!lastPpe_.converged)
-            log::warning("PPE did not converge at t = " + timeName(time_) + ": residual " +
-                         std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
-                         " iterations; raise maxIter or loosen tolerance in system/mpsSolution");
+        checkPpeSolve();
     }
 
     // Correction: u^{n+1} = u* - dt (1/rho) grad P (Eq. 12), collision (Eqs. 20-21), r^{n+1} = r* + dt (u^{n+1} - u*).
@@ -436,10 +457,66 @@ void SemiImplicitSolver<D>::checkState() const {
     for (int i = 0; i < n; ++i) {
         bool finite = std::isfinite(ps_.pressure[i]);
         for (int k = 0; k < D; ++k) finite = finite && std::isfinite(ps_.position[i][k]) && std::isfinite(ps_.velocity[i][k]);
-        if (!finite)
-            throw SolverError("NaN or Inf at t = " + timeName(time_) + " in " + particleDescription(i) +
-                              "; reduce deltaT or maxCourant in system/controlDict");
+        if (!finite) nonFinite(i);
     }
+}
+
+template <int D>
+void SemiImplicitSolver<D>::nonFinite(int i) const {
+    throw SolverError("NaN or Inf at t = " + timeName(time_) + " in " + particleDescription(i) +
+                      "; reduce deltaT or maxCourant in system/controlDict");
+}
+
+// The step's linear solves (implicit viscosity where it runs, the PPE once solved): a residual above the
+// right-hand side's norm (or NaN) is divergence, not slow convergence.
+template <int D>
+void SemiImplicitSolver<D>::checkViscousSolve() const {
+    if (!(lastViscousSolve_.residual <= 1.0))
+        throw SolverError("the implicit viscous step diverged at t = " + timeName(time_) + " (relative residual " +
+                          std::to_string(lastViscousSolve_.residual) + "); reduce deltaT in system/controlDict");
+    if (!lastViscousSolve_.converged)
+        log::warning("implicit viscous step did not converge at t = " + timeName(time_) + ": residual " +
+                     std::to_string(lastViscousSolve_.residual) + "; raise viscosity.maxIter in system/mpsSolution");
+}
+
+template <int D>
+void SemiImplicitSolver<D>::checkPpeSolve() const {
+    if (!(lastPpe_.residual <= 1.0))
+        throw SolverError("the pressure Poisson equation diverged at t = " + timeName(time_) + " (relative residual " +
+                          std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
+                          " iterations); reduce deltaT or maxCourant in system/controlDict, or try solver: CHOLMOD "
+                          "in system/mpsSolution");
+    if (!lastPpe_.converged)
+        log::warning("PPE did not converge at t = " + timeName(time_) + ": residual " + std::to_string(lastPpe_.residual) +
+                     " after " + std::to_string(lastPpe_.iterations) + " iterations; raise maxIter or loosen tolerance in "
+                     "system/mpsSolution");
+}
+
+// The CUDA step: the device runs the passes, the host the same checks as for the CPU step.
+template <int D>
+void SemiImplicitSolver<D>::advanceOnDevice(double dt) {
+    const auto t0 = Clock::now();
+    const cuda::DeviceStepReport r = device_->advance(dt, steps_ % 20 == 0);
+    hostCurrent_ = false;
+    timers_.neighbourSearch += r.neighbourSearch, timers_.forces += r.forces;
+    timers_.ppeAssembly += r.ppeAssembly, timers_.ppeSolve += r.ppeSolve;
+    if (r.outside >= 0) {
+        syncFromDevice();
+        throw SolverError(particleDescription(r.outside) + " left the domain and its walls (" + r.stage +
+                          "); reduce deltaT or maxCourant in system/controlDict");
+    }
+    lastViscousSolve_ = {r.viscous.iterations, r.viscous.residual, r.viscous.converged};
+    lastPpe_ = {r.unknowns, r.ppe.iterations, r.ppe.residual, r.ppe.converged};
+    if (!(lastPpe_.residual <= 1.0) || !(lastViscousSolve_.residual <= 1.0)) syncFromDevice();
+    if (models_.implicitViscosity) checkViscousSolve();
+    if (r.viscous.residual <= 1.0) checkPpeSolve();  // after a diverged viscous step the PPE did not run
+    time_ += dt;
+    ++steps_;
+    if (r.nonFinite >= 0) {
+        syncFromDevice();
+        nonFinite(r.nonFinite);
+    }
+    timers_.total += seconds(t0, Clock::now());
 }
 
 // A time directory: the run state first (uniform/time), then particles.vtu, whose rename completes it.
@@ -505,6 +582,22 @@ void SemiImplicitSolver<D>::write() const {
 template <int D>
 void SemiImplicitSolver<D>::monitorStability(double dt) {
     ScopedTimer t(timers_.output);
+    StabilityRecord r;
+    r.time = time_, r.dt = dt, r.step = steps_;
+    r.ppeIterations = lastPpe_.iterations, r.ppeResidual = lastPpe_.residual, r.ppeConverged = lastPpe_.converged;
+    if (device_) {
+        cuda::DeviceStability st = device_->stability();
+        if (st.outside >= 0) {
+            syncFromDevice();
+            throw SolverError(particleDescription(st.outside) + " left the domain and its walls (after the step); "
+                              "reduce deltaT or maxCourant in system/controlDict");
+        }
+        r.maxSpeed = st.maxSpeed, r.minDistance = st.minDistance / c_.l0, r.stranded = st.stranded;
+        r.phaseVolume = st.phaseVolume;
+        monitor_->record(r);
+        checkSpeed(r.maxSpeed);
+        return;
+    }
     buildGrid("after the step");
     const int n = int(ps_.size());
     const ParticleView<D> v = view(ps_.velocity);
@@ -523,9 +616,6 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
         });
         stranded += (same == 0 && other > 0);
     }
-    StabilityRecord r;
-    r.time = time_, r.dt = dt, r.step = steps_;
-    r.ppeIterations = lastPpe_.iterations, r.ppeResidual = lastPpe_.residual, r.ppeConverged = lastPpe_.converged;
     r.maxSpeed = std::sqrt(u2);
     r.minDistance = minDistance < 1e300 ? minDistance / c_.l0 : 0.0;
     r.stranded = stranded;
@@ -542,14 +632,18 @@ template <int D>
 void SemiImplicitSolver<D>::executeFunctions(bool writeTime) {
     ScopedTimer t(timers_.output);
     for (auto& f : functions_)
-        if (time_ >= f.nextTime() - 1e-9 * s_.control.writeInterval) f.execute(ps_, time_, writeTime);
+        if (time_ >= f.nextTime() - 1e-9 * s_.control.writeInterval) {
+            syncFromDevice();
+            f.execute(ps_, time_, writeTime);
+        }
 }
 
 // The divergence guard on speed: far past what the scene's pressure scale can produce is a blow-up.
 template <int D>
-void SemiImplicitSolver<D>::checkSpeed(double maxSpeed) const {
+void SemiImplicitSolver<D>::checkSpeed(double maxSpeed) {
     const double bound = monitor_->speedBound(), ratio = s_.control.maxSpeedRatio;
     if (!(ratio > 0 && bound > 0 && maxSpeed > ratio * bound)) return;
+    syncFromDevice();
     int worst = 0;
     for (int i = 1; i < int(ps_.size()); ++i)
         if (norm2(ps_.velocity[i]) > norm2(ps_.velocity[worst])) worst = i;
@@ -659,13 +753,16 @@ void SemiImplicitSolver<D>::run() {
             const double remaining = target - time_;
             if (remaining <= dt * (1 + 1e-9)) dt = remaining;
             else if (remaining < 2 * dt) dt = 0.5 * remaining;
-            lastGood_ = ps_, lastGoodTime_ = time_, lastGoodStep_ = steps_;
+            if (device_) device_->keepGood();
+            else lastGood_ = ps_;
+            lastGoodTime_ = time_, lastGoodStep_ = steps_;
             attempted = time_ + dt;
             advance(dt);
             if (std::abs(time_ - target) < writeEps()) time_ = target;
             monitorStability(dt);
             const bool writeTime = std::abs(time_ - nextWrite) < writeEps();
             if (writeTime) {
+                syncFromDevice();
                 write();
                 lastWritten = time_;
                 nextWrite += ctl.writeInterval;
@@ -683,7 +780,7 @@ void SemiImplicitSolver<D>::run() {
                 lastLog = now, lastLogSteps = steps_;
             }
         }
-        if (std::abs(time_ - lastWritten) > writeEps()) write();
+        if (std::abs(time_ - lastWritten) > writeEps()) syncFromDevice(), write();
         if (!stopReason.empty())
             log::info("\nStopped by " + stopReason + " at t = " + timeName(time_) + " (written " + timeName(time_) +
                       "/); continue with startFrom: latestTime in system/controlDict");
@@ -692,6 +789,7 @@ void SemiImplicitSolver<D>::run() {
         const std::string good = (fs::path(s_.caseDir) / timeName(lastGoodTime_)).string();
         const std::string failed = (fs::path(s_.caseDir) / (timeName(attempted) + ".failed")).string();
         try {
+            if (device_) syncFromDevice(), device_->downloadGood(lastGood_);
             if (lastGood_.size() > 0 && std::abs(lastGoodTime_ - lastWritten) > writeEps()) writeState(good, lastGood_, lastGoodTime_, lastGoodStep_);
             writePvd(s_.caseDir);
             fs::create_directories(failed);

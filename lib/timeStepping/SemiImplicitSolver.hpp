@@ -1,6 +1,7 @@
 // The semi-implicit MPS time step (paper section 2.3) and the run loop around it.
 // The step is assembled from the models the scene needs; the log lists them.
 #pragma once
+#include "backends/cuda/DeviceStep.hpp"
 #include "caseIO/CaseSettings.hpp"
 #include "models/Collision.hpp"
 #include "models/FreeSurface.hpp"
@@ -77,11 +78,17 @@ private:
     void chooseSoundSpeeds();
     void buildGrid(const char* stage);
     void checkState() const;
+    void checkViscousSolve() const;
+    void checkPpeSolve() const;
+    [[noreturn]] void nonFinite(int i) const;
+    void advanceOnDevice(double dt);
+    cuda::DeviceStepSetup<D> deviceSetup() const;
+    void syncFromDevice();
     void write() const;
     RunState runState(double time, long step) const;
     void writeState(const std::string& dir, const ParticleSet<D>& ps, double time, long step) const;
     bool rereadControlDict();
-    void checkSpeed(double maxSpeed) const;
+    void checkSpeed(double maxSpeed);
     void executeFunctions(bool writeTime);
     void monitorStability(double dt);
     double characteristicPressure() const;
@@ -126,6 +133,10 @@ private:
     double time_ = 0;
     long steps_ = 0;
     mutable StepTimers timers_;
+    // backend: cuda: the particles live on the device; ps_ and the step fields are copied back when the
+    // host needs them (writes, function objects, failures), and hostCurrent_ says whether they are.
+    std::unique_ptr<cuda::DeviceStep<D>> device_;
+    bool hostCurrent_ = true;
 };
 
 extern template class SemiImplicitSolver<2>;

@@ -1,6 +1,8 @@
-# Compiles every per-particle kernel header in a CUDA translation unit (sm_90 + portable PTX).
-add_library(mmpsCudaKernelCheck OBJECT KernelCheck.cu)
-set_target_properties(mmpsCudaKernelCheck PROPERTIES CUDA_ARCHITECTURES "90-real;90-virtual" CUDA_STANDARD 17)
-target_include_directories(mmpsCudaKernelCheck PRIVATE ${CMAKE_SOURCE_DIR}/lib)
-target_compile_options(mmpsCudaKernelCheck PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
-message(STATUS "mmps: nvcc found, the per-particle kernels are compiled for CUDA (sm_90)")
+# The CUDA backend (DeviceStep.cu): sm_90 (H100/H200) plus PTX for other devices. Extended lambdas let one
+# [=] __host__ __device__ body serve both launchers; FMA contraction is off so that the device computes the
+# same products and sums as the CPU (the gpu test compares them).
+add_library(mmpsCuda OBJECT DeviceStep.cu)
+set_target_properties(mmpsCuda PROPERTIES CUDA_ARCHITECTURES "90-real;90-virtual" CUDA_STANDARD 17
+                                          POSITION_INDEPENDENT_CODE ON)
+target_include_directories(mmpsCuda PRIVATE ${CMAKE_SOURCE_DIR}/lib ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(mmpsCuda PRIVATE --extended-lambda --expt-relaxed-constexpr -fmad=false)
