@@ -63,3 +63,8 @@ set_tests_properties(divergence PROPERTIES LABELS "validation;input" TIMEOUT 600
 # Every app on a short two-phase run (also the case that ./Alltest --sanitize runs under ASan/UBSan).
 add_test(NAME smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(smoke PROPERTIES LABELS smoke TIMEOUT 900 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+
+# The CUDA backend against the CPU (label "gpu"; skipped where there is no device): positions after 10 steps
+# within 1e-6 l0, bubble centroid and rise velocity after a short run within 0.1 % (the issue's limits).
+add_test(NAME gpuCompare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpuCompare.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(gpuCompare PROPERTIES LABELS gpu TIMEOUT 900 SKIP_RETURN_CODE 77)

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Throughput of the full multiphase step in 3D against particle count, on each backend given:
+# a rising bubble (Hysing/Adelsberger case-2 properties: rho 1000/1, mu 10/0.1, sigma 1.96, g 0.98, the gas
+# compressible) of diameter 0.5 in a closed unit cube, STEPS steps of a fixed dt = 1e-5 s (below every limit, so
+# that every run takes the same steps). Writes particle-steps per second, the share of time per part of the step
+# (neighbour search, forces, PPE assembly, PPE solve, output) and the mean PPE iterations, as CSV and a log-log PNG.
+#   bench/throughput.sh [BACKENDS="cpu"] [COUNTS="1e5 3e5"] [STEPS=10] [OUT=bench/results/throughput.csv]
+# e.g. on a GPU machine: bench/throughput.sh "cuda cpu" "1e5 3e5 1e6 2e6 4e6"
+# Not part of ctest: benchmarks are not tests. Needs a build (./Alltest or ./Allrun).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+backends="${1:-cpu}"; counts="${2:-1e5 3e5}"; steps="${3:-10}"
+out="${4:-$root/bench/results/throughput.csv}"
+. "$root/etc/bashrc"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$(dirname "$out")"
+echo "backend,target_particles,spacing,particles,fluid_particles,steps,wall_time_s,particle_steps_per_s,neighbour_search,forces,ppe_assembly,ppe_solve,output,ppe_iterations_mean" > "$out"
+for count in $counts; do
+  spacing=$(python3 -c "print(f'{1.0 / float($count) ** (1 / 3):.5g}')")
+  c="$work/case_$count"
+  mkdir -p "$c/system" "$c/constant"
+  cat > "$c/system/generateDict" <<DICT
+spacing: $spacing
+domain: {min: [0, 0, 0], max: [1, 1, 1]}
+boundary: {xMin: noSlip, xMax: noSlip, yMin: noSlip, yMax: noSlip, zMin: noSlip, zMax: noSlip}
+regions:
+  - {type: box, min: [0, 0, 0], max: [1, 1, 1], phase: liquid}
+  - {type: sphere, centre: [0.5, 0.35, 0.5], radius: 0.25, phase: gas}
+DICT
+  cat > "$c/constant/physicalProperties" <<DICT
+gravity: [0, -0.98, 0]
+phases:
+  liquid: {rho: 1000, mu: 10}
+  gas: {rho: 1, mu: 0.1, compressible: true}
+surfaceTension:
+  - {between: [liquid, gas], sigma: 1.96}
+DICT
+  cp "$root/caseTemplates/risingBubble2D/system/mpsSchemes" "$root/caseTemplates/risingBubble2D/system/mpsSolution" "$c/system/"
+  mmpsGenerate -case "$c" > "$c/log.mmpsGenerate"
+  for backend in $backends; do
+    r="$c.$backend"
+    rm -rf "$r"; cp -r "$c" "$r"
+    end=$(python3 -c "print($steps * 1e-5)")
+    cat > "$r/system/controlDict" <<DICT
+endTime: $end
+deltaT: 1.0e-5
+writeInterval: $end
+backend: $backend
+DICT
+    if ! mmpsSolver -case "$r" > "$r/log.mmpsSolver" 2>&1; then
+      echo "$backend, $count particles: the run failed: $(tail -n 1 "$r/log.mmpsSolver")" >&2
+      continue
+    fi
+    IFS=, read -r particles fluid nsteps wall rate ns fo pa ps op < <(tail -n 1 "$r/postProcessing/solverPerformance.csv")
+    iters=$(awk -F, 'NR > 1 {s += $4; n++} END {printf "%.1f", n ? s / n : 0}' "$r/postProcessing/stability.csv")
+    echo "$backend,$count,$spacing,$particles,$fluid,$nsteps,$wall,$rate,$ns,$fo,$pa,$ps,$op,$iters" >> "$out"
+    echo "$backend: $particles particles, $(printf '%.3g' "$rate") particle-steps/s, PPE $iters iterations"
+  done
+done
+python3 - "$out" <<'PY'
+import sys, csv, matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+rows = list(csv.DictReader(open(sys.argv[1])))
+fig, ax = plt.subplots(figsize=(6, 4.5))
+for b in sorted({r["backend"] for r in rows}):
+    pts = sorted((float(r["particles"]), float(r["particle_steps_per_s"])) for r in rows if r["backend"] == b)
+    ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", label=b)
+ax.set_xlabel("particles"); ax.set_ylabel("particle-steps per second")
+ax.set_title("3D rising bubble, full multiphase step"); ax.grid(True, which="both", alpha=0.3); ax.legend()
+fig.tight_layout(); fig.savefig(sys.argv[1].rsplit(".", 1)[0] + ".png", dpi=120)
+PY
+{ command -v column >/dev/null && column -s, -t || tr , "\t"; } < "$out"

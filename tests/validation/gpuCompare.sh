@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The CUDA backend against the CPU backend (the reference), on the same cases:
+#  1. after 10 steps of dt = 1e-3 (both runs take the same steps), every particle's position agrees within
+#     1e-6 l0 (the PPE solved to the same relative tolerance 1e-8 on both; the device's CG is Jacobi-preconditioned,
+#     the CPU's incomplete-Cholesky, so the two pressures differ by about the tolerance, not by round-off);
+#  2. after a short run (risingBubble2D at l0 = 0.04 to t = 0.3), the bubble centroid and rise velocity agree
+#     within 0.1 %.
+# Cases: squareDroplet2D, risingBubble2D (explicit and implicit viscosity), squareDroplet3D, hydrostaticTank3D.
+# Exits 77 (ctest: skipped) where the build has no CUDA backend or the machine no device.
+# MMPS_GPU_COMPARE_SELFTEST=1 runs the "cuda" copies on the CPU too: a check of this script on a machine
+# without a device (every difference must then be zero).
+#   gpuCompare.sh SOURCE_ROOT WORK_DIR
+set -uo pipefail
+root="$1"; work="$2/gpuCompare"
+. "$root/etc/bashrc"
+rm -rf "$work"; mkdir -p "$work"
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+set_entry() { mmpsDictionary -case "$1" "$2" -entry "$3" -set "$4" > /dev/null; }
+
+# case NAME TEMPLATE SPACING ENDTIME [FILE:KEY=VALUE ...]: two copies, cpu and cuda, generated once
+make_pair() {
+  local name=$1 template=$2 spacing=$3 end=$4; shift 4
+  local base="$work/$name"
+  cp -r "$root/caseTemplates/$template" "$base"
+  set_entry "$base" system/generateDict spacing "$spacing"
+  set_entry "$base" system/controlDict endTime "$end"
+  set_entry "$base" system/controlDict writeInterval "$end"
+  for kv in "$@"; do local f=${kv%%:*} rest=${kv#*:}; set_entry "$base" "$f" "${rest%%=*}" "${rest#*=}"; done
+  mmpsGenerate -case "$base" > "$base/log.mmpsGenerate" || fail "$name: mmpsGenerate"
+  for b in cpu cuda; do
+    cp -r "$base" "$base.$b"
+    if [ "${MMPS_GPU_COMPARE_SELFTEST:-0}" = 1 ]; then set_entry "$base.$b" system/controlDict backend cpu
+    else set_entry "$base.$b" system/controlDict backend "$b"; fi
+  done
+}
+
+make_pair probe squareDroplet2D 0.1 0.001
+if ! mmpsSolver -case "$work/probe.cuda" > "$work/probe.log" 2>&1; then
+  if grep -q "needs a CUDA device" "$work/probe.log"; then
+    echo "skipped: $(grep -o "needs a CUDA device.*" "$work/probe.log")"
+    exit 77
+  fi
+  cat "$work/probe.log"; echo "FAIL: the CUDA probe run failed"; exit 1
+fi
+
+cat > "$work/compare.py" <<'PY'
+import sys, numpy as np, meshio
+kind, a, b, l0, t = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5]
+if kind == "positions":
+    ma, mb = meshio.read(f"{a}/{t}/particles.vtu"), meshio.read(f"{b}/{t}/particles.vtu")
+    ia, ib = np.argsort(ma.point_data["id"]), np.argsort(mb.point_data["id"])
+    d = np.abs(ma.points[ia] - mb.points[ib]).max() / l0
+    dp = np.abs(ma.point_data["pressure"][ia] - mb.point_data["pressure"][ib]).max()
+    print(f"  largest position difference {d:.3g} l0 (limit 1e-6), largest pressure difference {dp:.3g} Pa")
+    sys.exit(0 if d <= 1e-6 else 1)
+import csv
+def last(c):
+    rows = [r for r in csv.DictReader(open(f"{c}/postProcessing/bubbles.csv")) if r["bubble"] == "0"]
+    return rows[-1]
+ra, rb = last(a), last(b)
+worst = 0
+for q in ("y", "v"):
+    x, y = float(ra[q]), float(rb[q])
+    rel = abs(x - y) / max(abs(x), 1e-30)
+    worst = max(worst, rel)
+    print(f"  t = {ra['time']}: {q} cpu {x:.8g} cuda {y:.8g}, relative difference {rel:.3g} (limit 1e-3)")
+sys.exit(0 if worst <= 1e-3 else 1)
+PY
+
+run_pair() {  # run_pair NAME SPACING TIME KIND
+  local name=$1 spacing=$2 t=$3 kind=$4
+  for b in cpu cuda; do
+    /usr/bin/time -f "%e" -o "$work/$name.$b.time" mmpsSolver -case "$work/$name.$b" > "$work/$name.$b/log.mmpsSolver" 2>&1 \
+      || { fail "$name: the $b run failed"; tail -3 "$work/$name.$b/log.mmpsSolver"; return; }
+  done
+  echo "$name ($kind; wall time cpu $(cat "$work/$name.cpu.time") s, cuda $(cat "$work/$name.cuda.time") s):"
+  python3 "$work/compare.py" "$kind" "$work/$name.cpu" "$work/$name.cuda" "$spacing" "$t" || fail "$name: $kind"
+}
+
+fixed="system/controlDict:deltaT=0.001 system/controlDict:maxCourant=1"
+make_pair droplet2D squareDroplet2D 0.05 0.01 $fixed
+make_pair bubble2D risingBubble2D 0.04 0.01 $fixed
+make_pair bubble2Dimplicit risingBubble2D 0.04 0.01 $fixed
+for b in cpu cuda; do printf 'viscosity:\n  scheme: implicit\n' >> "$work/bubble2Dimplicit.$b/system/mpsSchemes"; done
+make_pair droplet3D squareDroplet3D 0.1 0.01 $fixed
+make_pair tank3D hydrostaticTank3D 0.02 0.01 $fixed
+for c in droplet2D:0.05 bubble2D:0.04 bubble2Dimplicit:0.04 droplet3D:0.1 tank3D:0.02; do
+  run_pair "${c%%:*}" "${c#*:}" 0.01 positions
+done
+make_pair rise2D risingBubble2D 0.04 0.3
+run_pair rise2D 0.04 0.3 bubbles
+
+[ "$fails" -eq 0 ] && echo "gpuCompare: all passed" || { echo "gpuCompare: $fails failures"; exit 1; }
