@@ -250,11 +250,13 @@ struct DeviceState {
                 ++it;
             }
         }
-        // The true residual, as SymmetricSolver reports it.
+        // Converged as Eigen judges it (the recursive residual within the tolerance) and as SymmetricSolver
+        // then checks it (the true residual within ten times the tolerance).
+        const bool reached = std::sqrt(r2 / bNorm2) <= settings.tolerance;
         forEachParticle(m, [=] __device__(int i) { rr[i] = br[i] - rows.row(i, xr); });
         res.iterations = it;
         res.residual = std::sqrt(dot(rr, rr, m) / bNorm2);
-        res.converged = it < settings.maxIter && res.residual <= settings.tolerance * 10;
+        res.converged = reached && res.residual <= settings.tolerance * 10;
         return res;
     }
 
