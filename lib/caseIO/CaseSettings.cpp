@@ -101,7 +101,7 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
     d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision", "densitySmoothing",
-                 "surfaceTension", "compressibility", "viscosity"});
+                 "surfaceTension", "compressibility", "viscosity", "particleShifting"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -130,6 +130,14 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.collisionAlpha = fractionOr(col, "alpha", s.collisionAlpha);
     s.collisionEpsilon = col.get("epsilon", s.collisionEpsilon);
     if (!(s.collisionEpsilon >= 0 && s.collisionEpsilon <= 1)) col.at("epsilon").fail("expected a number in [0, 1]");
+
+    const DictEntry sh = d.optionalMap("particleShifting");
+    sh.allowKeys({"enabled", "coefficient", "maxShift"});
+    s.particleShifting = sh.get("enabled", s.particleShifting);
+    s.shiftingCoefficient = sh.get("coefficient", s.shiftingCoefficient);
+    if (!(s.shiftingCoefficient >= 0 && s.shiftingCoefficient <= 100)) sh.at("coefficient").fail("expected a number in [0, 100]");
+    s.shiftingMaxShift = sh.get("maxShift", s.shiftingMaxShift);
+    if (!(s.shiftingMaxShift > 0 && s.shiftingMaxShift <= 0.5)) sh.at("maxShift").fail("expected a number in (0, 0.5] (particle spacings per step)");
 
     const DictEntry ds = d.optionalMap("densitySmoothing");
     ds.allowKeys({"enabled", "selfWeight"});

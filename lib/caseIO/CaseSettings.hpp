@@ -61,6 +61,10 @@ struct SchemeSettings {
     bool collision = true;       // Eqs. (20)-(21)
     double collisionAlpha = 0.85;
     double collisionEpsilon = 0.2;
+    // Fickian particle shifting (not in the paper, ParticleShifting.hpp): dr = -A l0 |u| dt grad C, capped.
+    bool particleShifting = false;
+    double shiftingCoefficient = 2.0;  // A
+    double shiftingMaxShift = 0.1;     // cap of |dr| per step, in l0
     // Multi-density model, Eq. (3): run only where several phases are present.
     bool densitySmoothing = true;
     double densitySelfWeight = 1.0;  // W_self / n0

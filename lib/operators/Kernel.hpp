@@ -17,12 +17,11 @@ struct LatticeConstants {
     int neighbours = 0; // N0: lattice sites within re
 };
 
-// Sums Eq. (9) and Eq. (8) over the lattice sites around an interior particle.
-inline LatticeConstants latticeConstants(int dimension, double spacing, double re) {
-    LatticeConstants c;
-    c.re = re;
+// Calls f(r, r^2) for every lattice site within re of an interior particle (initial square/cubic lattice of
+// spacing l0): the sums that normalise the operators.
+template <class F>
+void forEachLatticeNeighbour(int dimension, double spacing, double re, F&& f) {
     const int m = int(re / spacing) + 1;
-    double sumW = 0, sumWr2 = 0;
     const int mz = dimension == 3 ? m : 0;
     for (int a = -m; a <= m; ++a)
         for (int b = -m; b <= m; ++b)
@@ -30,11 +29,20 @@ inline LatticeConstants latticeConstants(int dimension, double spacing, double r
                 if (a == 0 && b == 0 && k == 0) continue;
                 const double r2 = spacing * spacing * double(a * a + b * b + k * k);
                 const double r = sqrt(r2);
-                if (r >= re) continue;
-                const double w = kernelWeight(r, re);
-                sumW += w, sumWr2 += w * r2;
-                ++c.neighbours;
+                if (r < re) f(r, r2);
             }
+}
+
+// Sums Eq. (9) and Eq. (8) over the lattice sites around an interior particle.
+inline LatticeConstants latticeConstants(int dimension, double spacing, double re) {
+    LatticeConstants c;
+    c.re = re;
+    double sumW = 0, sumWr2 = 0;
+    forEachLatticeNeighbour(dimension, spacing, re, [&](double r, double r2) {
+        const double w = kernelWeight(r, re);
+        sumW += w, sumWr2 += w * r2;
+        ++c.neighbours;
+    });
     c.n0 = sumW;
     c.lambda = sumWr2 / sumW;
     return c;

@@ -20,6 +20,12 @@ MMPS_HD double numberDensity(int i, const ParticleView<D>& p, double re, int* ne
     return n;
 }
 
+// The volume a fluid particle stands for: l0^D n0/n, the number density as an inverse volume. A free-surface
+// particle's support is cut by the surface, so its n says nothing about its volume: it counts l0^D.
+MMPS_HD double particleVolume(double cell, double n0, double n, bool onFreeSurface) {
+    return onFreeSurface ? cell : (n > 0 ? cell * n0 / n : 0.0);
+}
+
 // Eq. (5): <grad phi>_i = D/n0 sum (phi_j - phi_i) r_ij / |r_ij|^2 W.
 template <int D, class Include>
 MMPS_HD Vec<D> gradient(int i, const ParticleView<D>& p, const double* phi, double re, double n0, Include include) {

@@ -58,6 +58,7 @@ std::string ActiveModels::describe() const {
     s += ", pressure gradient (Eq. 12";
     s += stabilisingTerm ? " with stabilising term)" : ")";
     add(collision, "collision (Eqs. 20-21)");
+    add(particleShifting, "particle shifting (Lind et al. 2012; not in the paper)");
     return s;
 }
 
@@ -83,6 +84,9 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     }
     surfaceCriterion_ = {s_.schemes.surfaceSplashRatio, s_.schemes.surfaceDensityRatio, s_.schemes.surfaceNeighbourRatio};
     collision_ = {s_.schemes.collisionAlpha * l0, s_.schemes.collisionEpsilon};
+    shifting_.coefficient = s_.schemes.shiftingCoefficient, shifting_.maxShift = s_.schemes.shiftingMaxShift;
+    shifting_.re = c_.reG, shifting_.l0 = l0;
+    forEachLatticeNeighbour(D, l0, c_.reG, [&](double r, double) { shifting_.c0 += shiftingWeight(r, c_.reG); });
     double g2 = 0;
     for (int k = 0; k < D; ++k) gravity_[k] = s_.physics.gravity[k], g2 += gravity_[k] * gravity_[k];
 
@@ -106,6 +110,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     models_.gravity = g2 > 0;
     models_.stabilisingTerm = s_.schemes.stabilisingTerm;
     models_.collision = s_.schemes.collision;
+    models_.particleShifting = s_.schemes.particleShifting && s_.schemes.shiftingCoefficient > 0;
     const std::size_t fluid = ps_.count(fluidKind);
     if (fluid == 0) throw InputError("0/particles.vtu", "", 0, "the case has no fluid particles; check the regions of system/generateDict");
     std::size_t sites = 1;
@@ -177,6 +182,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
     d.stabilisingTerm = models_.stabilisingTerm, d.collision = models_.collision;
+    d.particleShifting = models_.particleShifting, d.shifting = shifting_;
     d.gamma = s_.schemes.gamma, d.densitySelfWeight = s_.schemes.densitySelfWeight;
     d.surfaceCriterion = surfaceCriterion_, d.collisionParameters = collision_;
     d.table = surfaceTension_, d.surface = surfaceParameters_;
@@ -444,6 +450,17 @@ void SemiImplicitSolver<D>::advance(double dt) {
         }
         for (int i = 0; i < n; ++i)
             if (ps_.kind[i] == fluidKind) ps_.position[i] += (ps_.velocity[i] - uStar_[i]) * dt;
+        // Particle shifting at r^{n+1}, on the cell list of r* (the particles moved by dt (u^{n+1} - u*) since).
+        if (models_.particleShifting) {
+            shift_.resize(n);
+            const ParticleView<D> v = view(ps_.velocity);
+            const ShiftingParameters sh = shifting_;
+            const char* in = models_.freeSurface ? inSystem_.data() : nullptr;
+            cpu::forEachParticle(n, [&](int i) {
+                shift_[i] = v.kind[i] == fluidKind ? shiftDisplacement(i, v, sh, dt, in) : Vec<D>::zero();
+            });
+            for (int i = 0; i < n; ++i) ps_.position[i] += shift_[i];
+        }
     }
     time_ += dt;
     ++steps_;
@@ -578,7 +595,7 @@ void SemiImplicitSolver<D>::write() const {
 }
 
 // The step's stability record (StabilityMonitor): distances and stranded particles over the neighbours within
-// the gradient radius, phase volumes from the number density n* of the step.
+// the gradient radius, phase volumes from the number density n* of the step (particleVolume).
 template <int D>
 void SemiImplicitSolver<D>::monitorStability(double dt) {
     ScopedTimer t(timers_.output);
@@ -622,7 +639,8 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
     r.phaseVolume.assign(s_.physics.phases.size(), 0.0);
     const double cell = std::pow(c_.l0, D);
     for (int i = 0; i < n && i < int(n_.size()); ++i)
-        if (ps_.kind[i] == fluidKind && n_[i] > 0) r.phaseVolume[ps_.phase[i]] += cell * c_.n0G / n_[i];
+        if (ps_.kind[i] == fluidKind)
+            r.phaseVolume[ps_.phase[i]] += particleVolume(cell, c_.n0G, n_[i], models_.freeSurface && surface_[i]);
     monitor_->record(r);
     checkSpeed(r.maxSpeed);
 }

@@ -5,6 +5,7 @@
 #include "caseIO/CaseSettings.hpp"
 #include "models/Collision.hpp"
 #include "models/FreeSurface.hpp"
+#include "models/ParticleShifting.hpp"
 #include "models/SurfaceTension.hpp"
 #include "neighbours/CellGrid.hpp"
 #include "operators/ParticleView.hpp"
@@ -31,6 +32,7 @@ struct ActiveModels {
     bool freeSurface = false;   // the fluid does not fill the box
     bool stabilisingTerm = false;
     bool collision = false;
+    bool particleShifting = false; // mpsSchemes particleShifting.enabled (not in the paper)
     bool densitySmoothing = false; // several phases present and densitySmoothing.enabled
     bool surfaceTension = false;   // sigma > 0 between two phases that are present
     bool compressible = false;     // a compressible phase is present (Eq. 11)
@@ -101,6 +103,7 @@ private:
     BoxWalls<D> walls_;
     FreeSurfaceCriterion surfaceCriterion_;
     CollisionParameters collision_;
+    ShiftingParameters shifting_;
     Vec<D> gravity_;
     double maxKinematicViscosity_ = 0;
     double capillaryTimeStep_ = 0;  // 0: no surface tension
@@ -119,7 +122,7 @@ private:
     std::vector<int> neighbourCount_;
     std::vector<char> surface_, inSystem_;
     CurvatureField<D> curvature_;
-    std::vector<Vec<D>> uStar_, uNew_;
+    std::vector<Vec<D>> uStar_, uNew_, shift_;
     std::vector<InRunFunction<D>> functions_;
     std::unique_ptr<StabilityMonitor> monitor_;
     double pressureScale_ = 0;  // characteristicPressure() at the first start, kept by restarts

@@ -85,6 +85,7 @@ expect mmpsSolver unknownPreconditioner system/mpsSolution pressure/precondition
 expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
 expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
 expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
+expect mmpsSolver shiftingCapTooLarge system/mpsSchemes particleShifting "particleShifting: {enabled: true, maxShift: 2}" "expected a number in (0, 0.5]"
 # physicalProperties
 expect mmpsSolver noPhases constant/physicalProperties - 'gravity: [0, -9.81]\nphases: {}\n' "key 'phases'"
 expect mmpsSolver phaseWithoutRho constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {mu: 1.0e-3}\n' "key 'phases.water.rho'"

@@ -126,7 +126,7 @@ struct DeviceState {
     // per-phase tables
     DeviceArray<double> tableRho, tableMu, soundSpeed;
     // the step's work arrays
-    DeviceArray<Vec<D>> uStar, uNew, acceleration;
+    DeviceArray<Vec<D>> uStar, uNew, acceleration, shift;
     DeviceArray<double> numberDensity, source, diagonal;
     DeviceArray<int> neighbourCount;
     DeviceArray<char> inSystem;
@@ -402,6 +402,7 @@ DeviceStep<D>::DeviceStep(const DeviceStepSetup<D>& setup, const ParticleSet<D>&
     m.tableRho.upload(setup.phaseRho), m.tableMu.upload(setup.phaseMu), m.soundSpeed.upload(setup.soundSpeed);
     m.phaseRho.resize(n), m.rho.resize(n), m.smoothedRho.resize(n), m.mu.resize(n);
     m.uStar.resize(n), m.uNew.resize(n), m.acceleration.resize(n);
+    if (setup.particleShifting) m.shift.resize(n);
     m.numberDensity.resize(n), m.source.resize(n), m.diagonal.resize(n), m.neighbourCount.resize(n), m.inSystem.resize(n);
     if (setup.surfaceTension) {
         m.fractions.resize(std::size_t(n) * m.phases), m.raw.resize(n), m.kappa.resize(n), m.normal.resize(n),
@@ -562,6 +563,17 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         int first = none;
         check(cudaMemcpy(&first, bad, sizeof(int), cudaMemcpyDeviceToHost), "state check");
         report.nonFinite = first == none ? -1 : first;
+        // Particle shifting at r^{n+1}, on the cell list of r*, as the CPU step.
+        if (s.particleShifting && report.nonFinite < 0) {
+            const ParticleView<D> vu = m.view(u);
+            const ShiftingParameters sh = s.shifting;
+            const char* in = s.freeSurface ? m.inSystem.data() : nullptr;
+            Vec<D>* dr = m.shift.data();
+            forEachParticle(n, [=] __device__(int i) {
+                dr[i] = vu.kind[i] == fluidKind ? shiftDisplacement(i, vu, sh, dt, in) : Vec<D>::zero();
+            });
+            forEachParticle(n, [=] __device__(int i) { x[i] += dr[i]; });
+        }
     }
     report.forces += since(t0);
     return report;
@@ -616,12 +628,14 @@ DeviceStability DeviceStep<D>::stability() {
     double cell = 1;
     for (int k = 0; k < D; ++k) cell *= m.s.c.l0;
     const double n0 = m.s.c.n0G;
+    const char* in = m.inSystem.data();
+    const bool freeSurface = m.s.freeSurface;
     st.phaseVolume.assign(m.phases, 0.0);
     for (int ph = 0; ph < m.phases; ++ph)
         st.phaseVolume[ph] = thrust::transform_reduce(
             thrust::device, first, last,
             [=] __device__(int i) -> double {
-                return v.kind[i] == fluidKind && v.phase[i] == ph && nd[i] > 0 ? cell * n0 / nd[i] : 0.0;
+                return v.kind[i] == fluidKind && v.phase[i] == ph ? particleVolume(cell, n0, nd[i], freeSurface && !in[i]) : 0.0;
             },
             0.0, thrust::plus<double>());
     return st;

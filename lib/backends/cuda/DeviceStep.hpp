@@ -6,6 +6,7 @@
 #include "caseIO/CaseSettings.hpp"
 #include "models/Collision.hpp"
 #include "models/FreeSurface.hpp"
+#include "models/ParticleShifting.hpp"
 #include "models/SurfaceTension.hpp"
 #include "operators/ParticleView.hpp"
 #include "particles/ParticleSet.hpp"
@@ -28,6 +29,8 @@ struct DeviceStepSetup {
     Vec<D> gravity;
     bool viscosity = false, implicitViscosity = false, densitySmoothing = false, surfaceTension = false;
     bool compressible = false, freeSurface = false, stabilisingTerm = false, collision = false;
+    bool particleShifting = false;
+    ShiftingParameters shifting;
     double gamma = 0, densitySelfWeight = 0;
     FreeSurfaceCriterion surfaceCriterion;
     CollisionParameters collisionParameters;
