@@ -159,7 +159,8 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     }
 
     const DictEntry comp = d.optionalMap("compressibility");
-    comp.allowKeys({"soundSpeed", "densityVariation"});
+    comp.allowKeys({"soundSpeed", "densityVariation", "term"});
+    s.compressibleTerm = comp.getChoice("term", s.compressibleTerm, {"mixed", "paper"});
     s.densityVariation = positiveOr(comp, "densityVariation", s.densityVariation);
     if (s.densityVariation > 0.5) comp.at("densityVariation").fail("expected a fraction in (0, 0.5]");
     if (comp.has("soundSpeed")) {

@@ -78,6 +78,10 @@ struct SchemeSettings {
     // C_s = sqrt(dP / (rho_phase densityVariation)), dP the scene's pressure scale (README, soundSpeedRule).
     std::vector<std::pair<std::string, double>> soundSpeed;
     double densityVariation = 0.01;
+    // The compressible term of Eq. (11): "paper" (default), P^{n+1}/(rho C_s^2 dt^2) on the diagonal; "mixed" adds
+    // -(1 - gamma) P^n/(rho C_s^2 dt^2) to it (on the source): the divergence part of the mixed source in rate form,
+    // the density part in the equation of state (README, "The method as implemented").
+    std::string compressibleTerm = "paper";
 };
 
 // system/mpsSolution

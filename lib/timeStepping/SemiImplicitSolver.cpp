@@ -53,7 +53,8 @@ std::string ActiveModels::describe() const {
     add(viscosity && !implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
     add(viscosity && implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
-    add(compressible, "compressible term (Eq. 11)");
+    add(compressible && !compressiblePaper, "compressible term (Eq. 11, mixed form)");
+    add(compressible && compressiblePaper, "compressible term (Eq. 11, the paper's form)");
     add(freeSurface, "free-surface detection");
     s += ", pressure gradient (Eq. 12";
     s += stabilisingTerm ? " with stabilising term)" : ")";
@@ -120,6 +121,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     for (char c : phasePresent) phasesPresent += c;
     for (std::size_t k = 0; k < phasePresent.size(); ++k)
         if (phasePresent[k] && s_.physics.phases[k].compressible) models_.compressible = true;
+    models_.compressiblePaper = s_.schemes.compressibleTerm == "paper";
     if (!models_.freeSurface && !models_.compressible)
         throw InputError("constant/physicalProperties", "phases", 0,
                          "the incompressible fluid fills the closed box, so its pressure level is undefined; "
@@ -184,6 +186,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.stabilisingTerm = models_.stabilisingTerm, d.collision = models_.collision;
     d.particleShifting = models_.particleShifting, d.shifting = shifting_;
     d.gamma = s_.schemes.gamma, d.densitySelfWeight = s_.schemes.densitySelfWeight;
+    d.compressibleMemory = compressibleMemory();
     d.surfaceCriterion = surfaceCriterion_, d.collisionParameters = collision_;
     d.table = surfaceTension_, d.surface = surfaceParameters_;
     for (const Phase& ph : s_.physics.phases) {
@@ -277,6 +280,17 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
                       given ? " (mpsSchemes)" : " (rule: dP / (rho densityVariation))");
         log::info(buf);
     }
+}
+
+// The compressible term of Eq. (11) in the mixed source. The divergence part, (1 - gamma) div u/dt, has for a
+// compressible phase div u^{n+1} = -(P^{n+1} - P^n)/(rho C_s^2 dt); the density part, gamma (n - n0)/(n0 dt^2),
+// has the target n0 (1 + P^{n+1}/(rho C_s^2)). Together: (P^{n+1} - (1 - gamma) P^n)/(rho C_s^2 dt^2). The
+// paper's P^{n+1} alone is the gamma = 1 limit: with gamma = 0.01 a steady pressure P then compresses the phase
+// to P/(gamma rho C_s^2), 100 times its equation of state (a bubble under 0.2 m of water: -15 % in 0.1 s).
+// Returns the factor of P^n: 1 - gamma for "mixed", 0 for "paper".
+template <int D>
+double SemiImplicitSolver<D>::compressibleMemory() const {
+    return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gamma : 0.0;
 }
 
 template <int D>
@@ -409,14 +423,18 @@ void SemiImplicitSolver<D>::advance(double dt) {
         });
         const double* diagonal = nullptr;
         if (models_.compressible) {
-            // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal.
+            // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal; the
+            // mixed form adds (1 - gamma) P^n_i / (rho_i C_s^2 dt^2) to the source (compressibleMemory).
             compressibleDiagonal_.resize(n);
             double* diag = compressibleDiagonal_.data();
             const double* cs = soundSpeed_.data();
             const double* rho = rho_.data();
+            const double memory = compressibleMemory();
+            const double* pn = ps_.pressure.data();
             cpu::forEachParticle(n, [&](int i) {
                 const double c = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
                 diag[i] = c > 0 ? 1.0 / (rho[i] * c * c * dt * dt) : 0.0;
+                if (inSystem_[i]) source_[i] += memory * diag[i] * pn[i];
             });
             diagonal = compressibleDiagonal_.data();
         }

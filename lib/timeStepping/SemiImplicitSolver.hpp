@@ -36,6 +36,7 @@ struct ActiveModels {
     bool densitySmoothing = false; // several phases present and densitySmoothing.enabled
     bool surfaceTension = false;   // sigma > 0 between two phases that are present
     bool compressible = false;     // a compressible phase is present (Eq. 11)
+    bool compressiblePaper = false; // compressibility.term: paper
     std::string describe() const;
 };
 
@@ -75,6 +76,7 @@ public:
 
 private:
     ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
+    double compressibleMemory() const;
     void updateMaterial();
     void smoothDensity();
     void chooseSoundSpeeds();

@@ -24,7 +24,8 @@ add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
 # curvature of a lattice sphere is -1.5 % off (unit test), which this limit covers.
 add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
-# Measured here: y_c(3) -0.2 %, v_max1 +8.7 % at t +3.6 %, v_max2 +1.7 %, rise-velocity L1 5.0 %, area -11.9 %.
+# Measured here (mixed compressible term, as the template): y_c(3) +1.5 %, v_max1 +5.7 % at t +2.7 %, v_max2 +5.9 %,
+# rise-velocity L1 4.5 %, area -12.6 % (with the paper's form: +0.04 %, +8.7 % at +3.6 %, +0.02 %, 6.1 %, -12.2 %).
 # The limits leave room for the particle noise of the rise velocity (rms 0.005 m/s about dy_c/dt), which moves
 # the peaks by a few per cent from run to run (thread order): y_c(3) 2 %, v_max1 12 %, its time 8 %, L1 7 %.
 # The bubble area is NOT conserved to the issue's 2 %: the gas particles pack closer (number density +10-29 %
@@ -32,7 +33,30 @@ add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_j
 add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
          "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.12" "t_v_max1.rel_error<=0.08" "v_c_L1<=0.07"
          "area_change<=0.15")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D PROPERTIES LABELS validation TIMEOUT 900)
+# Rising bubble 3D (Adelsberger case 2) at l0 = 0.0625 (d/l0 = 8, 23040 particles), to t = 1 (about 225 steps of
+# the capillary limit; 250-365 s on one core shared with other runs), against DROPS. Not to t = 3: at d/l0 = 8 the
+# bubble sheds satellites from t = 1.3 and its gas particles scatter into the liquid after t = 1.6 (no contour is
+# left by t = 2.7), so y_c(3) would test the break-up, not the rise. Measured in three runs (dt 4e-3; the capillary
+# 4.4e-3; the same with the compressible term's mixed form): y_c(1) -2.8, -2.5, -2.5 %; v_max +3.6, +4.5, +3.1 %;
+# rise-velocity L1 5.4, 5.2, 5.4 %; sphericity(1) -0.1, -0.7, +0.1 % (L1 0.5, 0.4, 0.5 %); one bubble. Limits:
+# y_c(1) 5 %, v_max 8 %, L1 8 %, sphericity 3 % (L1 2 %): room for the particle noise of the rise velocity (rms
+# 0.005-0.01 m/s about dy_c/dt), which moves the peak by a few per cent from run to run. The time of v_max is not
+# checked: at this spacing the peak is a plateau from t = 0.5 to 0.75 (measured +36, +38, +37 %).
+# The gas volume is NOT conserved (contour volume -10.7, -11.4, -11.6 %; the 2D loss, README "Known limitations");
+# the 15 % limit only guards against it getting worse.
+add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.0625 system/controlDict:endTime=1.0 --
+         "y_c_end.rel_error<=0.05" "v_max.rel_error<=0.08" "v_c_L1<=0.08" "sphericity_end.rel_error<=0.03"
+         "sphericity_L1<=0.02" "bubbles_end>=1" "bubbles_end<=1" "volume_change<=0.15")
+# Bubble swarm 3D (27 bubbles, Bo = 12.5) at l0 = 0.9 mm (R/l0 = 1.7, 132800 particles) for 0.02 s (10 steps, 170 s
+# on one shared core): that it runs. Checked: the 27 bubbles are found at the start and are still 27 at the end, no
+# fluid particle is lost, the heavy phase keeps its volume within 1 % (measured +0.34 %), the light phase within 5 %
+# (measured -2.85 % of its particle volume; -17.8 % with the light phase alone compressible) and the bubbles'
+# contour volume within 10 % (measured +5.9 %).
+add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDict:endTime=0.02 --
+         "bubbles_start>=27" "bubbles_start<=27" "bubbles_end>=27" "bubbles_end<=27" "particles_lost<=0"
+         "volume_change_heavy<=0.01" "volume_change_light<=0.05" "bubble_volume_change>=-0.10"
+         "bubble_volume_change<=0.10")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D PROPERTIES LABELS validation TIMEOUT 900)
 
 # Stiff settings (label "stability", run with ctest -L stability; Alltest leaves it out, see below): each run
 # must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's
@@ -50,7 +74,7 @@ set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 stabili
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
 # Restart and interruption on the rising bubble (l0 = 0.04, to t = 0.4): a restart at a write time and one after
 # SIGTERM reproduce the uninterrupted run bit for bit; stopAt: writeNow and an endTime edit during the run take

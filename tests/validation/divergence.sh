@@ -43,6 +43,9 @@ check guard "times the physical bound" $?
 cp -r "$work/base" "$work/noGuard"
 mmpsDictionary -case "$work/noGuard" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
 printf 'maxSpeedRatio: 0\n' >> "$work/noGuard/system/controlDict"
+# With the template's mixed compressible term the unguarded run crawls on at dt ~ 1e-5 s for many minutes before NaN; the
+# paper's form of Eq. (11) takes it to NaN or out of the domain within seconds, which is what this case checks.
+mmpsDictionary -case "$work/noGuard" system/mpsSchemes -entry compressibility/term -set paper > /dev/null
 mmpsSolver -case "$work/noGuard" > "$work/noGuard/log" 2> "$work/noGuard/stderr"
 check noGuard "NaN or Inf\|left the domain\|diverged" $?
 

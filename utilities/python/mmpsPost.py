@@ -184,25 +184,44 @@ def read_validation(case_dir):
             raise PostError(f"{path}: non-numeric entry ({e})")
 
 
-def plot_phase_snapshots(case_dir, wanted, path, title, panel=(2.6, 3.4), dot=0.2, colour="tab:red", ticks=False):
+def plot_phase_snapshots(case_dir, wanted, path, title, panel=(2.6, 3.4), dot=0.2, colour="tab:red", ticks=False,
+                         dispersed_all=False):
     """One panel per wanted time (the nearest written time): the fluid particles, the phase with the fewest
-    particles (the dispersed one) in `colour`, the others blue. title(t) gives each panel's title. Writes path."""
+    particles (the dispersed one) in `colour`, the others blue. title(t) gives each panel's title. Writes path.
+    3D: the x-y section through the middle of the box in z (a slab one spacing thick about the lattice layer nearest
+    the middle), or, with dispersed_all, that section of the other phases under the projection of every dispersed
+    particle."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     written = list_times(case_dir)
     fig, axs = plt.subplots(1, len(wanted), figsize=(panel[0] * len(wanted), panel[1]), squeeze=False)
+    section = None  # 3D: (z of the plane, half-width)
     for ax, tw in zip(axs[0], wanted):
         ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
         s = read_time(case_dir, name)
         fl = s["kind"] == KIND_FLUID
+        if section is None and dimension(s["points"]) == 3:
+            # The lattice layer nearest the middle, found on the wall and dummy particles (which do not move):
+            # a fluid particle stays in the slab while it moves less than l0/2 across the plane.
+            z = s["points"][:, 2]
+            layers = np.unique(z[~fl])
+            section = (layers[np.argmin(np.abs(layers - 0.5 * (z.min() + z.max())))], 0.5 * estimate_spacing(s["points"]))
         x, ph = s["points"][fl], s["phase"][fl]
         dispersed = ph == np.bincount(ph).argmin()
-        ax.scatter(x[~dispersed, 0], x[~dispersed, 1], s=dot, c="tab:blue")
-        ax.scatter(x[dispersed, 0], x[dispersed, 1], s=dot, c=colour)
+        near = np.ones(len(x), bool) if section is None else np.abs(x[:, 2] - section[0]) < section[1]
+        ax.scatter(x[~dispersed & near, 0], x[~dispersed & near, 1], s=dot, c="tab:blue")
+        shown = dispersed if dispersed_all else dispersed & near
+        ax.scatter(x[shown, 0], x[shown, 1], s=dot, c=colour)
+        if section is not None:  # the whole fluid's extent, whatever the section shows
+            ax.set_xlim(x[:, 0].min() - section[1], x[:, 0].max() + section[1])
+            ax.set_ylim(x[:, 1].min() - section[1], x[:, 1].max() + section[1])
         ax.set_aspect("equal"), ax.set_xticks([]), ax.set_title(title(ts))
         if not ticks:
             ax.set_yticks([])
+    if section is not None:
+        what = "projection of the dispersed phase over the" if dispersed_all else "particles in the"
+        fig.suptitle(f"{what} section z = {section[0]:.3g}", fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

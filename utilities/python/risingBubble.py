@@ -1,11 +1,21 @@
 #!/usr/bin/env python3
-"""Rising-bubble benchmark (Hysing et al. 2009): compares postProcessing/bubbles.csv with the reference codes.
+"""Rising-bubble benchmarks: compares postProcessing/bubbles.csv with the reference codes, in 2D against Hysing et
+al. (2009) case 2 (TP2D, FreeLIFE, MooNMD) and in 3D against Adelsberger et al. (2014) test case 2 (DROPS, NaSt3D,
+OpenFOAM). The dimension is that of the case's particles (z = 0 everywhere: 2D).
 
-The benchmark quantities are taken over the whole dispersed phase, as Hysing defines them: centroid height and
-mean rise velocity are particle means over every bubble, circularity is the perimeter of the circle of the total
-area over the total perimeter. Writes postProcessing/risingBubble.csv (time,area,circularity,y_c,v_c),
-postProcessing/validation.csv, risingBubble_{centroid,velocity,circularity}.png against each reference,
-risingBubble_shape.png (the bubble at the last time over the reference outline) and risingBubble_snapshots.png.
+The benchmark quantities are taken over the whole dispersed phase, as Hysing and Adelsberger define them: centroid
+height and mean rise velocity are particle means over every bubble; the shape measure is that of the total
+volume V (area in 2D) and total surface S (perimeter in 2D): circularity 2 sqrt(pi A)/P in 2D, sphericity
+pi^(1/3) (6 V)^(2/3)/S in 3D. Writes postProcessing/risingBubble.csv (time,area,circularity,y_c,v_c,...; area
+and circularity are the volume and the sphericity in 3D), postProcessing/validation.csv,
+risingBubble_{centroid,velocity,circularity}.png (3D: risingBubble_sphericity.png) against each reference code,
+risingBubble_snapshots.png (3D: the particles in the section z = mid-depth) and, in 2D, risingBubble_shape.png
+(the bubble at the last time over the reference outlines at t = 3).
+
+Validation rows. 2D, against TP2D: y_c_3, y_c_end, v_max1 and t_v_max1 (t <= 1.4), v_max2 and t_v_max2 (1.4 to 3;
+runs reaching t = 2.5), v_c_L1, v_noise_rms, area_change, circularity_end, circularity_min, bubbles_end.
+3D, against DROPS: y_c_3, y_c_end, v_max, t_v_max, v_c_L1, v_noise_rms, volume_change, sphericity_end,
+sphericity_L1, sphericity_min, bubbles_end. *_L1: relative L1 error over the run, int |x - x_ref| dt / int |x_ref| dt.
 
 Usage: risingBubble.py -case DIR -reference DIR [-snapshots 0,1,2,3]
 """
@@ -18,12 +28,17 @@ import numpy as np
 
 import mmpsPost as mp
 
-# Published values (Hysing et al. 2009, table of case 2, finest levels; ../shared/reference/README.md).
+# Published values (../shared/reference/README.md): Hysing et al. 2009, case 2, TP2D level 8; Adelsberger et al.
+# 2014, test case 2, DROPS (v_max and its time from DROPS' full-resolution series, dt = 0.001, as the reference
+# files' headers state; y_c(3) the file's value at t = 3).
 TP2D = {"y_c_3": 1.1380, "v_max1": 0.2524, "t_v_max1": 0.733, "v_max2": 0.2434, "t_v_max2": 2.071}
-CODES = {1: "TP2D", 2: "FreeLIFE", 3: "MooNMD"}
+DROPS = {"y_c_3": 1.45062065125, "v_max": 0.370167, "t_v_max": 0.536}
+HYSING_CODES = {1: "TP2D", 2: "FreeLIFE", 3: "MooNMD"}
+ADELSBERGER_CODES = ("DROPS", "NaSt3D", "OpenFOAM")
 
 
-def read_bubbles(case):
+def read_bubbles(case, dim):
+    """array(time, volume, shape, y_c, v_mean, bubbles) over the whole dispersed phase at each sampled time."""
     path = os.path.join(case, "postProcessing", "bubbles.csv")
     if not os.path.isfile(path):
         raise mp.PostError(f"{path}: not found; run mmpsBubbles, or the solver with the bubbles function object")
@@ -36,22 +51,39 @@ def read_bubbles(case):
     for t in np.unique(data["time"]):
         b = data[data["time"] == t]
         n = b["particles"].sum()
-        area, perim = b["volume"].sum(), b["surface"].sum()
-        circ = 2 * np.sqrt(np.pi * area) / perim if perim > 0 else np.nan
-        rows.append((t, area, circ, (b["particles"] * b["y"]).sum() / n, (b["particles"] * b["v"]).sum() / n, len(b)))
+        vol, surf = b["volume"].sum(), b["surface"].sum()
+        if surf <= 0:
+            shape = np.nan
+        elif dim == 2:
+            shape = 2 * np.sqrt(np.pi * vol) / surf
+        else:
+            shape = np.pi ** (1 / 3) * (6 * vol) ** (2 / 3) / surf
+        rows.append((t, vol, shape, (b["particles"] * b["y"]).sum() / n, (b["particles"] * b["v"]).sum() / n, len(b)))
     return np.array(rows)
 
 
-def read_references(ref_dir):
-    """{code name: array(time, area, circularity, y_c, v)} from the finest level of each code."""
+def read_references(ref_dir, dim):
+    """{code name: {'centroid': (t, y_c), 'velocity': (t, v_c), 'shape': (t, circularity or sphericity)}}:
+    in 2D the finest level of each Hysing code, in 3D the Adelsberger codes."""
     refs = {}
-    for group, name in CODES.items():
-        files = glob.glob(os.path.join(ref_dir, f"hysing_c2g{group}l*_featflow.txt"))
-        levels = [(int(re.search(r"l(\d+)_featflow", f).group(1)), f) for f in files]
-        if levels:
-            refs[f"{name} L{max(levels)[0]}"] = np.loadtxt(max(levels)[1])
+    if dim == 2:
+        for group, name in HYSING_CODES.items():
+            files = glob.glob(os.path.join(ref_dir, f"hysing_c2g{group}l*_featflow.txt"))
+            levels = [(int(re.search(r"l(\d+)_featflow", f).group(1)), f) for f in files]
+            if levels:
+                r = np.loadtxt(max(levels)[1])
+                refs[f"{name} L{max(levels)[0]}"] = {"centroid": (r[:, 0], r[:, 3]), "velocity": (r[:, 0], r[:, 4]),
+                                                    "shape": (r[:, 0], r[:, 2])}
+        if not refs:
+            raise mp.PostError(f"{ref_dir}: no hysing_c2g*_featflow.txt reference files")
+        return refs
+    for name in ADELSBERGER_CODES:
+        files = {q: os.path.join(ref_dir, f"adelsberger3d_TC2_{f}_{name}.txt")
+                 for q, f in (("centroid", "centroid"), ("velocity", "risevel"), ("shape", "sphericity"))}
+        if all(os.path.isfile(f) for f in files.values()):
+            refs[name] = {q: tuple(np.loadtxt(f, comments="#").T) for q, f in files.items()}
     if not refs:
-        raise mp.PostError(f"{ref_dir}: no hysing_c2g*_featflow.txt reference files")
+        raise mp.PostError(f"{ref_dir}: no adelsberger3d_TC2_{{centroid,risevel,sphericity}}_<code>.txt reference files")
     return refs
 
 
@@ -81,86 +113,53 @@ def relative_l1(t, v, t_ref, v_ref, end):
     return _trapezoid(np.abs(v[m] - vr), t[m]) / _trapezoid(np.abs(vr), t[m])
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("-case", default=".")
-    p.add_argument("-reference", required=True, help="folder of the hysing2d-case2 reference files")
-    p.add_argument("-snapshots", default="0,1,2,3", help="times of the particle snapshots (nearest written time)")
-    a = p.parse_args()
-    out = os.path.join(a.case, "postProcessing")
-    series = read_bubbles(a.case)
-    refs = read_references(a.reference)
-    t, area, circ, yc, v_mean, count = series.T
-    # The rise velocity compared is dy_c/dt (central differences of the sampled centroid): the particles' mean
-    # velocity averaged over the sampling interval. The instantaneous particle mean (v_mean) carries the
-    # step-to-step particle noise of the light phase (about +-0.02 m/s); both are written and plotted.
-    vc = np.gradient(yc, t) if len(t) > 2 else v_mean
-    series = np.column_stack([t, area, circ, yc, vc, count, v_mean])
-    mp.write_csv(os.path.join(out, "risingBubble.csv"),
-                 ("time", "area", "circularity", "y_c", "v_c", "bubbles", "v_particle_mean"), series.tolist())
+def validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, ref):
+    """The validation.csv rows of the benchmark of dimension dim, against ref (TP2D or DROPS series)."""
     end = t[-1]
-    tp2d = next(v for k, v in refs.items() if k.startswith("TP2D"))
-
-    vmax1, tmax1 = peak(t, vc, 0.0, 1.4)
-    vmax2, tmax2 = peak(t, vc, 1.4, 3.0)
+    published = TP2D if dim == 2 else DROPS
     rows = []
     if end >= 3.0 - 1e-6:
-        rows.append(("y_c_3", np.interp(3.0, t, yc), TP2D["y_c_3"], mp.rel_error(np.interp(3.0, t, yc), TP2D["y_c_3"])))
+        y3 = np.interp(3.0, t, yc)
+        rows.append(("y_c_3", y3, published["y_c_3"], mp.rel_error(y3, published["y_c_3"])))
     else:
         print(f"warning: the run ends at t = {end:g}, before t = 3: no y_c(3)")
-    y_end_ref = np.interp(end, tp2d[:, 0], tp2d[:, 3])
+    y_end_ref = np.interp(end, *ref["centroid"])
     rows.append(("y_c_end", yc[-1], y_end_ref, mp.rel_error(yc[-1], y_end_ref)))
-    rows.append(("v_max1", vmax1, TP2D["v_max1"], mp.rel_error(vmax1, TP2D["v_max1"])))
-    rows.append(("t_v_max1", tmax1, TP2D["t_v_max1"], mp.rel_error(tmax1, TP2D["t_v_max1"])))
-    if end >= 2.5:
-        rows.append(("v_max2", vmax2, TP2D["v_max2"], mp.rel_error(vmax2, TP2D["v_max2"])))
-        rows.append(("t_v_max2", tmax2, TP2D["t_v_max2"], mp.rel_error(tmax2, TP2D["t_v_max2"])))
-    rows.append(("v_c_L1", relative_l1(t, vc, tp2d[:, 0], tp2d[:, 4], end), 0.0, None))
+    # 2D: the two peaks of Hysing's case 2 (the second only for runs reaching t = 2.5); 3D: the one peak.
+    if dim == 2:
+        peaks = [("1", 0.0, 1.4)] + ([("2", 1.4, 3.0)] if end >= 2.5 else [])
+    else:
+        peaks = [("", 0.0, 3.0)]
+    for suffix, lo, hi in peaks:
+        vmax, tmax = peak(t, vc, lo, hi)
+        rows.append((f"v_max{suffix}", vmax, published[f"v_max{suffix}"], mp.rel_error(vmax, published[f"v_max{suffix}"])))
+        rows.append((f"t_v_max{suffix}", tmax, published[f"t_v_max{suffix}"],
+                     mp.rel_error(tmax, published[f"t_v_max{suffix}"])))
+    rows.append(("v_c_L1", relative_l1(t, vc, *ref["velocity"], end), 0.0, None))
     rows.append(("v_noise_rms", float(np.sqrt(np.mean((v_mean - vc) ** 2))), None, None))
-    area_change = np.max(np.abs(area / area[0] - 1))
-    rows.append(("area_change", area_change, 0.0, None))
-    k = int(np.argmin(circ))
-    circ_ref = np.interp(end, tp2d[:, 0], tp2d[:, 2])
-    rows.append(("circularity_end", circ[-1], circ_ref, mp.rel_error(circ[-1], circ_ref)))
-    rows.append(("circularity_min", circ[k], None, None))
+    rows.append(("area_change" if dim == 2 else "volume_change", np.max(np.abs(vol / vol[0] - 1)), 0.0, None))
+    name = "circularity" if dim == 2 else "sphericity"
+    shape_ref = np.interp(end, *ref["shape"])
+    rows.append((f"{name}_end", shape[-1], shape_ref, mp.rel_error(shape[-1], shape_ref)))
+    if dim == 3:
+        rows.append(("sphericity_L1", relative_l1(t, shape, *ref["shape"], end), 0.0, None))
+    rows.append((f"{name}_min", shape[int(np.argmin(shape))], None, None))
     rows.append(("bubbles_end", count[-1], None, None))
-    mp.write_validation(a.case, rows, mp.read_solver_wall_time(a.case))
+    return rows
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    spacing = mp.estimate_spacing(mp.read_time(a.case, mp.list_times(a.case)[0][1])["points"])
-    label = f"mmps, l0 = {spacing:.3g}"
-    for col, name, what in ((3, "centroid", "centroid height y_c [m]"), (4, "velocity", "rise velocity v_c [m/s]"),
-                            (2, "circularity", "circularity")):
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for k_ref, r in refs.items():
-            ax.plot(r[:, 0], r[:, col], lw=1, label=k_ref)
-        if col == 4:
-            ax.plot(t, v_mean, color="0.6", lw=0.6, label="mmps, particle mean (instantaneous)")
-        ax.plot(t, series[:, col], "k-", lw=1.2, label=label + (", dy_c/dt" if col == 4 else ""))
-        ax.set_xlabel("t [s]"), ax.set_ylabel(what), ax.legend(), ax.grid(alpha=0.3)
-        ax.set_title(f"Hysing case 2: {what.split(' [')[0]}")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, f"risingBubble_{name}.png"), dpi=110)
-        plt.close(fig)
 
-    times = mp.list_times(a.case)
-    phase = None
-    def gas_of(d):
-        fl = d["kind"] == mp.KIND_FLUID
-        ph = d["phase"][fl]
-        light = np.bincount(ph).argmin() if phase is None else phase
-        return d["points"][fl], ph == light
-    # The last written time over the reference outlines of the codes that give one.
-    tl, name_l = times[-1]
-    d = mp.read_time(a.case, name_l)
-    x, g = gas_of(d)
+def plot_shape_2d(case, ref_dir, out, plt):
+    """The last written time's gas particles over the reference outlines (Hysing) at t = 3."""
+    tl, name_l = mp.list_times(case)[-1]
+    d = mp.read_time(case, name_l)
+    fl = d["kind"] == mp.KIND_FLUID
+    x, ph = d["points"][fl], d["phase"][fl]
+    g = ph == np.bincount(ph).argmin()
     fig, ax = plt.subplots(figsize=(4, 6))
     ax.scatter(x[g, 0], x[g, 1], s=2, c="tab:red", label=f"mmps gas particles, t = {tl:g}")
-    for f in sorted(glob.glob(os.path.join(a.reference, "hysing_c2g*s_featflow_shape_t3.txt"))):
+    for f in sorted(glob.glob(os.path.join(ref_dir, "hysing_c2g*s_featflow_shape_t3.txt"))):
         seg = np.loadtxt(f)
-        code = CODES[int(re.search(r"c2g(\d)", f).group(1))]
+        code = HYSING_CODES[int(re.search(r"c2g(\d)", f).group(1))]
         xs = np.full((len(seg) // 2) * 3, np.nan)
         ys = xs.copy()
         xs[0::3], xs[1::3] = seg[0:len(seg) // 2 * 2:2, 0], seg[1:len(seg) // 2 * 2:2, 0]
@@ -171,19 +170,62 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "risingBubble_shape.png"), dpi=110)
     plt.close(fig)
-    # Snapshots laid out like the paper's Fig. 11.
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("-case", default=".")
+    p.add_argument("-reference", required=True,
+                   help="folder of the reference files (hysing2d-case2 in 2D, adelsberger3d-case2 in 3D)")
+    p.add_argument("-snapshots", default="0,1,2,3", help="times of the particle snapshots (nearest written time)")
+    a = p.parse_args()
+    out = os.path.join(a.case, "postProcessing")
+    first = mp.read_time(a.case, mp.list_times(a.case)[0][1])["points"]
+    dim = mp.dimension(first)
+    series = read_bubbles(a.case, dim)
+    refs = read_references(a.reference, dim)
+    t, vol, shape, yc, v_mean, count = series.T
+    # The rise velocity compared is dy_c/dt (central differences of the sampled centroid): the particles' mean
+    # velocity averaged over the sampling interval. The instantaneous particle mean (v_mean) carries the
+    # step-to-step particle noise of the light phase (about +-0.02 m/s); both are written and plotted.
+    vc = np.gradient(yc, t) if len(t) > 2 else v_mean
+    series = np.column_stack([t, vol, shape, yc, vc, count, v_mean])
+    mp.write_csv(os.path.join(out, "risingBubble.csv"),
+                 ("time", "area", "circularity", "y_c", "v_c", "bubbles", "v_particle_mean"), series.tolist())
+    main_ref = next(v for k, v in refs.items() if k.startswith("TP2D" if dim == 2 else "DROPS"))
+    rows = validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, main_ref)
+    mp.write_validation(a.case, rows, mp.read_solver_wall_time(a.case))
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    label = f"mmps, l0 = {mp.estimate_spacing(first):.3g}"
+    bench = "Hysing case 2" if dim == 2 else "Adelsberger case 2 (3D)"
+    shape_name = "circularity" if dim == 2 else "sphericity"
+    lost = ~(vol >= 0.5 * vol[0])
+    for key, col, name, what in (("centroid", 3, "centroid", "centroid height y_c [m]"),
+                                 ("velocity", 4, "velocity", "rise velocity v_c [m/s]"),
+                                 ("shape", 2, shape_name, shape_name)):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for code, r in refs.items():
+            ax.plot(*r[key], lw=1, label=code)
+        if key == "velocity":
+            ax.plot(t, v_mean, color="0.6", lw=0.6, label="mmps, particle mean (instantaneous)")
+        ax.plot(t, series[:, col], "k-", lw=1.2, label=label + (", dy_c/dt" if key == "velocity" else ""))
+        if lost.any():  # the bubble has dispersed: what is measured there is not the benchmark's bubble
+            ax.axvspan(t[np.argmax(lost)], t[-1], color="0.85", zorder=0, label="mmps: contour volume < 50 % of the initial")
+        ax.set_xlabel("t [s]"), ax.set_ylabel(what), ax.legend(fontsize=8), ax.grid(alpha=0.3)
+        ax.set_title(f"{bench}: {what.split(' [')[0]}")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, f"risingBubble_{name}.png"), dpi=110)
+        plt.close(fig)
+
+    if dim == 2:
+        plot_shape_2d(a.case, a.reference, out, plt)
+    # Snapshots laid out like the paper's Figs. 11 and 13 (3D: the section through the middle of the box).
     want = [float(s) for s in a.snapshots.split(",") if s.strip()]
-    fig, axs = plt.subplots(1, len(want), figsize=(2.2 * len(want), 4.2), squeeze=False)
-    for ax, tw in zip(axs[0], want):
-        ts, name = min(times, key=lambda tn: abs(tn[0] - tw))
-        d = mp.read_time(a.case, name)
-        x, g = gas_of(d)
-        ax.scatter(x[~g, 0], x[~g, 1], s=0.3, c="tab:blue")
-        ax.scatter(x[g, 0], x[g, 1], s=0.3, c="tab:red")
-        ax.set_aspect("equal"), ax.set_xlim(0, 1), ax.set_ylim(0, 2), ax.set_title(f"t = {ts:g}"), ax.set_xticks([])
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "risingBubble_snapshots.png"), dpi=110)
-    plt.close(fig)
+    mp.plot_phase_snapshots(a.case, want, os.path.join(out, "risingBubble_snapshots.png"),
+                            lambda ts: f"t = {ts:g}", panel=(2.2, 4.2), dot=0.3, ticks=True)
     print(f"written {out}/risingBubble.csv and risingBubble_*.png")
 
 

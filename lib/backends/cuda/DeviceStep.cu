@@ -510,6 +510,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         char* in = m.inSystem.data();
         const bool compressible = s.compressible;
         const double* cs = m.soundSpeed.data();
+        const double memory = s.compressibleMemory;
         forEachParticle(n, [=] __device__(int i) {
             nd[i] = numberDensity(i, v, c.reG, &count[i]);
             in[i] = 0, src[i] = 0;
@@ -522,6 +523,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             in[i] = 1;
             const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
             src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt);
+            if (compressible) src[i] += memory * diag[i] * v.pressure[i];  // P^n: the PPE has not run yet
         });
     }
     report.ppeAssembly += since(t0);

@@ -32,6 +32,7 @@ struct DeviceStepSetup {
     bool particleShifting = false;
     ShiftingParameters shifting;
     double gamma = 0, densitySelfWeight = 0;
+    double compressibleMemory = 0;  // factor of P^n in the compressible term (SemiImplicitSolver::compressibleMemory)
     FreeSurfaceCriterion surfaceCriterion;
     CollisionParameters collisionParameters;
     SurfaceTensionTable table;
