@@ -159,8 +159,12 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     }
 
     const DictEntry comp = d.optionalMap("compressibility");
-    comp.allowKeys({"soundSpeed", "densityVariation", "term"});
+    comp.allowKeys({"soundSpeed", "densityVariation", "term", "restState", "acousticDamping"});
     s.compressibleTerm = comp.getChoice("term", s.compressibleTerm, {"mixed", "paper"});
+    s.compressibleRestState = comp.getChoice("restState", s.compressibleRestState, {"lattice", "equilibrium"});
+    s.acousticDamping = comp.has("acousticDamping") ? nonNegative(comp, "acousticDamping") : comp.get("acousticDamping", 0.0);
+    if (s.acousticDamping > 100)
+        comp.at("acousticDamping").fail("expected a damping ratio between 0 and 100");
     s.densityVariation = positiveOr(comp, "densityVariation", s.densityVariation);
     if (s.densityVariation > 0.5) comp.at("densityVariation").fail("expected a fraction in (0, 0.5]");
     if (comp.has("soundSpeed")) {

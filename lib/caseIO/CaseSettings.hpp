@@ -82,6 +82,14 @@ struct SchemeSettings {
     // -(1 - gamma) P^n/(rho C_s^2 dt^2) to it (on the source): the divergence part of the mixed source in rate form,
     // the density part in the equation of state (README, "The method as implemented").
     std::string compressibleTerm = "paper";
+    // The state in which a compressible phase is unstressed: "lattice" (default), every particle at P = 0, so a
+    // liquid column at rest first compresses under its own weight (an acoustic oscillation that the step does not
+    // damp); "equilibrium", the initial particles at rest under gravity and surface tension, whose pressure the
+    // solver computes at the first start (each particle's restPressure, README "The method as implemented").
+    std::string compressibleRestState = "lattice";
+    // Bulk viscosity of compressible phases as the damping ratio xi of the box's lowest acoustic mode (wavenumber
+    // pi/L): zeta = 2 xi rho C_s L / pi. 0: none (README "The method as implemented").
+    double acousticDamping = 0;
 };
 
 // system/mpsSolution

@@ -78,6 +78,13 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
     }
     vtkPointData* pd = grid->GetPointData();
     pd->AddArray(id), pd->AddArray(phase), pd->AddArray(kind), pd->AddArray(velocity), pd->AddArray(pressure);
+    if (ps.restPressure.size() == ps.size() && n > 0) {  // compressibility.restState: equilibrium; kept for restarts
+        vtkNew<vtkDoubleArray> rest;
+        rest->SetName("restPressure");
+        rest->SetNumberOfValues(n);
+        for (vtkIdType i = 0; i < n; ++i) rest->SetValue(i, ps.restPressure[i]);
+        pd->AddArray(rest);
+    }
     for (const auto& [name, values] : extra) {
         vtkNew<vtkDoubleArray> a;
         a->SetName(name.c_str());
@@ -288,6 +295,16 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
         if (ps.kind[i] < 0 || ps.kind[i] > 2)
             throw InputError(file, "kind", 0, "particle " + std::to_string(ps.id[i]) + " has kind " +
                                                   std::to_string(ps.kind[i]) + "; expected 0, 1 or 2");
+    }
+    if (pd->GetArray("restPressure")) {
+        vtkDataArray* rest = array("restPressure", 1);
+        ps.restPressure.resize(std::size_t(n));
+        for (vtkIdType i = 0; i < n; ++i) {
+            ps.restPressure[i] = rest->GetTuple1(i);
+            if (!std::isfinite(ps.restPressure[i]))
+                throw InputError(file, "restPressure", 0, "particle " + std::to_string(ps.id[i]) +
+                                                              " has a non-finite rest pressure; the file is corrupt");
+        }
     }
     double t = 0;
     if (vtkDataArray* a = grid->GetFieldData()->GetArray("TimeValue")) {

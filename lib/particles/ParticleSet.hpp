@@ -20,6 +20,9 @@ struct ParticleSet {
     std::vector<std::int64_t> id;  // stable across reordering and restarts
     std::vector<int> phase;        // index into physicalProperties phases; -1 for wall and dummy
     std::vector<int> kind;
+    // Pressure at which a particle of a compressible phase is unstressed (compressibility.restState:
+    // equilibrium); empty when the case does not use it.
+    std::vector<double> restPressure;
 
     std::size_t size() const { return position.size(); }
 
@@ -40,6 +43,7 @@ struct ParticleSet {
     void reorder(const std::vector<int>& order) {
         permute(position, order), permute(velocity, order), permute(pressure, order);
         permute(id, order), permute(phase, order), permute(kind, order);
+        if (!restPressure.empty()) permute(restPressure, order);
     }
 
     std::size_t count(int kindValue) const {

@@ -55,6 +55,8 @@ std::string ActiveModels::describe() const {
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
     add(compressible && !compressiblePaper, "compressible term (Eq. 11, mixed form)");
     add(compressible && compressiblePaper, "compressible term (Eq. 11, the paper's form)");
+    add(restPressure, "compressible phases unstressed in the initial equilibrium (restState)");
+    add(acousticDamping, "acoustic damping of the compressible phases (bulk viscosity)");
     add(freeSurface, "free-surface detection");
     s += ", pressure gradient (Eq. 12";
     s += stabilisingTerm ? " with stabilising term)" : ")";
@@ -157,6 +159,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     // with the same sound speeds rather than ones from its current velocities.
     pressureScale_ = restarted_ && restart_.pressureScale > 0 ? restart_.pressureScale : characteristicPressure();
     chooseSoundSpeeds();
+    models_.acousticDamping = models_.compressible && s_.schemes.acousticDamping > 0;
     if (models_.viscosity && s_.schemes.viscosityScheme == "implicit") {
         implicitViscosity_ = std::make_unique<ImplicitViscosity<D>>(s_.viscositySolution);
         models_.implicitViscosity = true;
@@ -172,6 +175,18 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     if (models_.surfaceTension) cell = std::max({cell, surfaceParameters_.rs, surfaceParameters_.rFit});
     grid_ = std::make_unique<CellGrid<D>>(lo, hi, cell);
     updateMaterial();
+    models_.restPressure = models_.compressible && s_.schemes.compressibleRestState == "equilibrium";
+    if (!models_.restPressure) {
+        ps_.restPressure.clear();
+    } else if (!restarted_) {  // a first start computes it, whatever the start file holds (gravity may have changed)
+        computeRestPressure();
+        writeStartState_ = true;
+    } else if (ps_.restPressure.size() != ps_.size()) {
+        throw InputError(timeName(time_) + "/particles.vtu", "restPressure", 0,
+                             "point array is missing, but system/mpsSchemes has compressibility.restState: "
+                             "equilibrium; restart from a time written with it, start from 0 "
+                             "(startFrom: startTime), or set restState: lattice");
+    }
     if (s_.control.backend == "cuda") device_ = std::make_unique<cuda::DeviceStep<D>>(deviceSetup(), ps_);
 }
 
@@ -194,6 +209,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
         if (ph.rho > d.wallRho) d.wallRho = ph.rho, d.wallMu = ph.mu;  // as updateMaterial()
     }
     d.soundSpeed = soundSpeed_;
+    d.acousticDamping = models_.acousticDamping, d.dampingTime = dampingTime_;
     const CellGridView<D>& g = grid_->view();
     d.gridLower = g.origin, d.cellSize = g.cellSize;
     for (int k = 0; k < D; ++k) d.gridUpper[k] = box_.upper[k] + (box_.wallLayers + 1) * c_.l0;
@@ -262,6 +278,7 @@ template <int D>
 void SemiImplicitSolver<D>::chooseSoundSpeeds() {
     const auto& phases = s_.physics.phases;
     soundSpeed_.assign(phases.size(), 0.0);
+    dampingTime_.assign(phases.size(), 0.0);
     if (!models_.compressible) return;
     const double dP = pressureScale_;
     for (std::size_t k = 0; k < phases.size(); ++k) {
@@ -275,10 +292,22 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
                              "the scene has no gravity, surface tension or initial velocity to set a sound speed from; "
                              "give one for this compressible phase");
         soundSpeed_[k] = cs;
+        if (s_.schemes.acousticDamping > 0) {
+            // zeta = 2 xi rho C_s L / pi damps the box's lowest acoustic mode (k = pi/L) with ratio xi: zeta/(rho C_s^2)
+            double extent = 0;
+            for (int a = 0; a < D; ++a) extent = std::max(extent, box_.upper[a] - box_.lower[a]);
+            dampingTime_[k] = 2.0 * s_.schemes.acousticDamping * extent / (M_PI * cs);
+        }
         char buf[200];
         std::snprintf(buf, sizeof buf, "phase %s is compressible (Eq. 11) with sound speed %.4g m/s%s", phases[k].name.c_str(), cs,
                       given ? " (mpsSchemes)" : " (rule: dP / (rho densityVariation))");
         log::info(buf);
+        if (dampingTime_[k] > 0) {
+            std::snprintf(buf, sizeof buf, "phase %s: acoustic damping ratio %g (bulk viscosity %.4g Pa s, relaxation time %.3g s)",
+                          phases[k].name.c_str(), s_.schemes.acousticDamping,
+                          dampingTime_[k] * phases[k].rho * cs * cs, dampingTime_[k]);
+            log::info(buf);
+        }
     }
 }
 
@@ -291,6 +320,177 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
 template <int D>
 double SemiImplicitSolver<D>::compressibleMemory() const {
     return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gamma : 0.0;
+}
+
+// PPE, Eqs. (10), (11) and (13) on the particles of v (velocities u*): number density n*, free surface, source
+// term, the compressible diagonal. For a compressible particle the source also carries
+// (memory P^n_i + (1 - memory) P^rest_i) / (rho_i C_s^2 dt^2): the term of Eq. (11) on P - P^rest, so that a
+// particle is unstressed at its rest pressure (0 unless compressibility.restState: equilibrium).
+// Acoustic damping (compressibility.acousticDamping): a bulk viscosity zeta adds -zeta div u^{n+1} to the pressure
+// that the gradient sees. With the compression rate of Eq. (11), div u^{n+1} = -(P^{n+1} - P^n)/(rho C_s^2 dt), the
+// gradient's pressure is Q = (1 + beta) P^{n+1} - beta P^n, beta = zeta/(rho C_s^2 dt). The PPE is solved for Q:
+// its compressible diagonal becomes diag/(1 + beta), its source diag/(1 + beta) ((1 + beta) memory - beta) P^n +
+// diag (1 - memory) P^rest; relaxPressure() then recovers P^{n+1} = (Q + beta P^n)/(1 + beta). At rest Q = P.
+template <int D>
+void SemiImplicitSolver<D>::assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory,
+                                                     bool damping) {
+    const int n = int(ps_.size());
+    n_.resize(n), neighbourCount_.resize(n), surface_.assign(n, 0), inSystem_.assign(n, 0), source_.assign(n, 0.0);
+    const MpsConstants c = c_;
+    const bool detect = models_.freeSurface;
+    const FreeSurfaceCriterion fs = surfaceCriterion_;
+    cpu::forEachParticle(n, [&](int i) {
+        n_[i] = mmps::numberDensity(i, v, c.reG, &neighbourCount_[i]);
+        if (!carriesPressure(v.kind[i])) return;
+        surface_[i] = detect && isFreeSurface(n_[i], neighbourCount_[i], c.n0G, c.neighboursG, fs);
+        if (surface_[i]) return;
+        inSystem_[i] = 1;
+        const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
+        // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
+        source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt);
+    });
+    const double* diagonal = nullptr;
+    if (models_.compressible) {
+        // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal.
+        compressibleDiagonal_.resize(n);
+        double* diag = compressibleDiagonal_.data();
+        const double* cs = soundSpeed_.data();
+        const double* rho = rho_.data();
+        const double* pn = ps_.pressure.data();
+        const double* rest = ps_.restPressure.size() == std::size_t(n) ? ps_.restPressure.data() : nullptr;
+        const double* tb = dampingTime_.data();
+        cpu::forEachParticle(n, [&](int i) {
+            const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
+            const double d = ci > 0 ? 1.0 / (rho[i] * ci * ci * dt * dt) : 0.0;
+            const double beta = damping && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
+            diag[i] = d / (1.0 + beta);
+            if (inSystem_[i])
+                source_[i] += diag[i] * ((1.0 + beta) * memory - beta) * pn[i] + (rest ? d * (1.0 - memory) * rest[i] : 0.0);
+        });
+        diagonal = compressibleDiagonal_.data();
+    }
+    ppe_.assemble(v, c, inSystem_, source_, diagonal);
+}
+
+// Acoustic damping: P^{n+1} = (Q + beta P^n)/(1 + beta) on compressible particles, once the gradient has used Q
+// (assemblePressureEquation).
+template <int D>
+void SemiImplicitSolver<D>::relaxPressure(double dt) {
+    const int n = int(ps_.size());
+    const double* tb = dampingTime_.data();
+    cpu::forEachParticle(n, [&](int i) {
+        if (ps_.kind[i] != fluidKind || !(soundSpeed_[ps_.phase[i]] > 0)) return;
+        const double beta = tb[ps_.phase[i]] / dt;
+        ps_.pressure[i] = (ps_.pressure[i] + beta * previousPressure_[i]) / (1.0 + beta);
+    });
+}
+
+// compressibility.restState: equilibrium. The pressure that holds the initial particles at rest against gravity
+// and surface tension, a = g + F^S/rho (Eq. 14): the pressure gradient of Eq. (12) should cancel a. Each pass
+// projects the residual acceleration r = a - (1/rho) grad P with the PPE of the step (Eqs. 10, 13; u* = r tau,
+// gamma = 0), A dP = -div r, and adds dP: the first pass is the PPE of a first step from rest; the next ones make up
+// what the PPE's wall rows and the gradient of Eq. (12) do not share (the first pass leaves a hydrostatic column
+// 13 % short at l0 = H/50; 20 passes bring it within 0.2 %). Passes stop when |r| stops falling by 2 %. For a closed box the system is singular (the
+// pressure level); the compressible diagonal with tau = 10 L / C_min pins the level at 1e-3 of the box's lowest
+// Laplacian mode. Each compressible particle keeps P as its rest pressure; it is also the starting pressure.
+template <int D>
+void SemiImplicitSolver<D>::computeRestPressure() {
+    const int n = int(ps_.size());
+    buildGrid("at the start");
+    if (models_.densitySmoothing) smoothDensity();
+    double extent = 0, cmin = 0;
+    for (int k = 0; k < D; ++k) extent = std::max(extent, box_.upper[k] - box_.lower[k]);
+    for (double cs : soundSpeed_)
+        if (cs > 0) cmin = cmin > 0 ? std::min(cmin, cs) : cs;
+    const double tau = 10.0 * extent / cmin;
+    std::vector<Vec<D>> zero(std::size_t(n), Vec<D>::zero()), body(std::size_t(n), Vec<D>::zero());
+    {
+        const ParticleView<D> v = view(zero);
+        if (models_.surfaceTension)
+            computeCurvature(v, surfaceTension_, surfaceParameters_, curvature_,
+                             [](int count, auto&& f) { cpu::forEachParticle(count, f); });
+        const double* curvature = curvature_.kappa.data();
+        const char* transition = curvature_.transition.data();
+        const double* phaseRho = phaseRho_.data();
+        const bool surfaceTension = models_.surfaceTension;
+        const Vec<D> g = gravity_;
+        cpu::forEachParticle(n, [&](int i) {
+            if (v.kind[i] != fluidKind) return;
+            Vec<D> a = g;
+            if (surfaceTension && transition[i])
+                a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], surfaceTension_, surfaceParameters_);
+            body[i] = a;
+        });
+    }
+    ps_.restPressure.clear();
+    ps_.pressure.assign(std::size_t(n), 0.0);
+    std::vector<double> dp(static_cast<std::size_t>(n), 0.0), best;
+    uStar_.assign(std::size_t(n), Vec<D>::zero());
+    double previous = 0, first = 0, firstLevel = 0;
+    int pass = 0, iterations = 0;
+    auto fluidMean = [&] {
+        double sum = 0;
+        long count = 0;
+        for (int i = 0; i < n; ++i)
+            if (ps_.kind[i] == fluidKind) sum += ps_.pressure[i], ++count;
+        return sum / double(std::max(1L, count));
+    };
+    const int maxPasses = 20;
+    for (; pass <= maxPasses; ++pass) {
+        const ParticleView<D> v = view(zero);
+        const MpsConstants c = c_;
+        const bool pst = models_.stabilisingTerm;
+        cpu::forEachParticle(n, [&](int i) {
+            uStar_[i] = v.kind[i] == fluidKind ? (body[i] + pressureAcceleration(i, v, c, pst)) * tau : Vec<D>::zero();
+        });
+        double r2 = 0;
+        int fluid = 0;
+        for (int i = 0; i < n; ++i)
+            if (ps_.kind[i] == fluidKind) r2 += norm2(uStar_[i]), ++fluid;
+        const double r = std::sqrt(r2 / std::max(1, fluid)) / tau;  // rms residual acceleration
+        if (pass == 0) first = r;
+        if (pass > 0 && !(r < 0.98 * previous)) {  // no longer falling: keep the best field
+            if (r > previous) ps_.pressure = best;
+            else previous = r;
+            break;
+        }
+        previous = r;
+        best = ps_.pressure;
+        if (pass == maxPasses) break;
+        assemblePressureEquation(view(uStar_), tau, 0.0, 0.0, false);
+        dp.assign(std::size_t(n), 0.0);
+        const PpeResult res = ppe_.solve(dp);
+        iterations += res.iterations;
+        if (!res.converged || !std::isfinite(res.residual))
+            throw SolverError("the rest-pressure solve (compressibility.restState: equilibrium in system/mpsSchemes) "
+                              "did not converge: residual " + std::to_string(res.residual) + " after " +
+                              std::to_string(res.iterations) + " iterations; raise maxIter in system/mpsSolution "
+                              "or set restState: lattice");
+        for (int i = 0; i < n; ++i) ps_.pressure[i] += dp[i];
+        if (pass == 0) firstLevel = fluidMean();
+    }
+    // In a closed box the level is free (a constant leaves Eqs. 11-13 unchanged, walls being incompressible) and
+    // drifts over the passes: keep that of the first pass, the PPE of a first step from rest.
+    if (!models_.freeSurface) {
+        const double shift = firstLevel - fluidMean();
+        for (int i = 0; i < n; ++i)
+            if (carriesPressure(ps_.kind[i])) ps_.pressure[i] += shift;
+    }
+    ps_.restPressure.assign(std::size_t(n), 0.0);
+    double lo = 0, hi = 0;
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+        if (ps_.kind[i] != fluidKind || !(soundSpeed_[ps_.phase[i]] > 0)) continue;
+        ps_.restPressure[i] = ps_.pressure[i];
+        lo = any ? std::min(lo, ps_.pressure[i]) : ps_.pressure[i];
+        hi = any ? std::max(hi, ps_.pressure[i]) : ps_.pressure[i];
+        any = true;
+    }
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "rest pressure of the compressible phases (restState: equilibrium): %.6g to %.6g Pa; "
+                  "%d passes, %d PPE iterations; rms residual acceleration %.3g m/s^2 (%.3g with no pressure)",
+                  lo, hi, pass, iterations, previous, first);
+    log::info(buf);
 }
 
 template <int D>
@@ -402,46 +602,13 @@ void SemiImplicitSolver<D>::advance(double dt) {
         buildGrid("after the prediction");
     }
 
-    // PPE, Eqs. (10) and (13): number density n*, free surface, source term.
     {
         ScopedTimer t(timers_.ppeAssembly);
-        n_.resize(n), neighbourCount_.resize(n), surface_.assign(n, 0), inSystem_.assign(n, 0), source_.assign(n, 0.0);
-        const ParticleView<D> v = view(uStar_);
-        const MpsConstants c = c_;
-        const double gamma = s_.schemes.gamma;
-        const bool detect = models_.freeSurface;
-        const FreeSurfaceCriterion fs = surfaceCriterion_;
-        cpu::forEachParticle(n, [&](int i) {
-            n_[i] = mmps::numberDensity(i, v, c.reG, &neighbourCount_[i]);
-            if (!carriesPressure(v.kind[i])) return;
-            surface_[i] = detect && isFreeSurface(n_[i], neighbourCount_[i], c.n0G, c.neighboursG, fs);
-            if (surface_[i]) return;
-            inSystem_[i] = 1;
-            const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
-            // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
-            source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt);
-        });
-        const double* diagonal = nullptr;
-        if (models_.compressible) {
-            // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal; the
-            // mixed form adds (1 - gamma) P^n_i / (rho_i C_s^2 dt^2) to the source (compressibleMemory).
-            compressibleDiagonal_.resize(n);
-            double* diag = compressibleDiagonal_.data();
-            const double* cs = soundSpeed_.data();
-            const double* rho = rho_.data();
-            const double memory = compressibleMemory();
-            const double* pn = ps_.pressure.data();
-            cpu::forEachParticle(n, [&](int i) {
-                const double c = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
-                diag[i] = c > 0 ? 1.0 / (rho[i] * c * c * dt * dt) : 0.0;
-                if (inSystem_[i]) source_[i] += memory * diag[i] * pn[i];
-            });
-            diagonal = compressibleDiagonal_.data();
-        }
-        ppe_.assemble(v, c, inSystem_, source_, diagonal);
+        assemblePressureEquation(view(uStar_), dt, s_.schemes.gamma, compressibleMemory(), models_.acousticDamping);
     }
     {
         ScopedTimer t(timers_.ppeSolve);
+        if (models_.acousticDamping) previousPressure_ = ps_.pressure;
         lastPpe_ = ppe_.solve(ps_.pressure);
         checkPpeSolve();
     }
@@ -457,6 +624,7 @@ void SemiImplicitSolver<D>::advance(double dt) {
                 uNew_[i] = v.kind[i] == fluidKind ? uStar_[i] + pressureAcceleration(i, v, c, pst) * dt : Vec<D>::zero();
             });
         }
+        if (models_.acousticDamping) relaxPressure(dt);
         if (models_.collision) {
             const ParticleView<D> v = view(uNew_);
             const CollisionParameters col = collision_;
@@ -777,6 +945,12 @@ void SemiImplicitSolver<D>::run() {
     std::string stopReason;
     double attempted = time_;
     try {
+        // The start directory gets the computed rest pressure (and the starting pressure), as potentialFoam writes
+        // its initial field into 0/: what the function objects see at the start is then what the utilities read.
+        if (writeStartState_) {
+            write();
+            log::info("wrote the rest pressure (restState: equilibrium) to " + timeName(time_) + "/particles.vtu");
+        }
         executeFunctions(true);
         while (true) {
             if (rereadControlDict()) nextWrite = nextWriteAfter(time_);

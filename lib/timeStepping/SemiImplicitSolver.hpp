@@ -37,6 +37,8 @@ struct ActiveModels {
     bool surfaceTension = false;   // sigma > 0 between two phases that are present
     bool compressible = false;     // a compressible phase is present (Eq. 11)
     bool compressiblePaper = false; // compressibility.term: paper
+    bool restPressure = false;      // compressibility.restState: equilibrium
+    bool acousticDamping = false;   // compressibility.acousticDamping > 0
     std::string describe() const;
 };
 
@@ -77,6 +79,9 @@ public:
 private:
     ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
     double compressibleMemory() const;
+    void assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory, bool damping);
+    void relaxPressure(double dt);
+    void computeRestPressure();
     void updateMaterial();
     void smoothDensity();
     void chooseSoundSpeeds();
@@ -112,6 +117,9 @@ private:
     SurfaceTensionTable surfaceTension_;
     SurfaceTensionParameters surfaceParameters_;
     std::vector<double> soundSpeed_;
+    std::vector<double> dampingTime_;  // per phase, zeta / (rho C_s^2) (compressibility.acousticDamping)
+    std::vector<double> previousPressure_;
+    bool writeStartState_ = false;  // the first start computed the rest pressure: write it to the start directory
     ActiveModels models_;
     std::unique_ptr<CellGrid<D>> grid_;
     PressurePoisson<D> ppe_;

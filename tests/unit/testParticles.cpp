@@ -166,3 +166,104 @@ TEST_CASE("hydrostatic start: one step keeps particles still and pressure positi
     // wall pressure one spacing below the lowest fluid row: rho g H, H = 0.4; within 5 % after 5 steps
     CHECK(pBottom / nBottom == Approx(1000 * 9.81 * 0.4).epsilon(0.05));
 }
+
+// compressibility.restState: equilibrium. A closed box filled with a compressible liquid: the rest pressure is the
+// hydrostatic column (the first PPE pass alone gives 87 % of rho g at this spacing), and the run starts at rest,
+// where the lattice start (P = 0 unstressed) first compresses under its own weight.
+TEST_CASE("rest pressure: a closed compressible column starts in hydrostatic equilibrium", "[unit][solver]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] = "spacing: 0.04\ndomain: {min: [0, 0], max: [1, 2]}\nregions:\n"
+                                   "  - {type: box, min: [0, 0], max: [1, 2], phase: water}\n";
+    files["constant/physicalProperties"] = "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3, compressible: true}\n";
+    auto maxSpeedAfterSteps = [&](const std::string& restState, std::vector<double>* rest, std::vector<double>* y) {
+        files["system/mpsSchemes"] = "gamma: 0.01\ncompressibility: {term: mixed, densityVariation: 0.01, restState: " +
+                                     restState + "}\n";
+        CaseFixture c(files);
+        const CaseSettings s = readCase(c.dir());
+        SemiImplicitSolver<2> solver(s, generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes)), 0.0);
+        CHECK(solver.models().restPressure == (restState == "equilibrium"));
+        const ParticleSet<2>& p = solver.particles();
+        if (rest) {
+            REQUIRE(p.restPressure.size() == p.size());
+            for (std::size_t i = 0; i < p.size(); ++i)
+                if (p.kind[i] == fluidKind) rest->push_back(p.restPressure[i]), y->push_back(p.position[i][1]);
+        }
+        for (int k = 0; k < 40; ++k) solver.advance(2e-3);
+        double umax = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.kind[i] == fluidKind) umax = std::max(umax, norm(p.velocity[i]));
+        return umax;
+    };
+    std::vector<double> rest, y;
+    const double uEquilibrium = maxSpeedAfterSteps("equilibrium", &rest, &y);
+    const double uLattice = maxSpeedAfterSteps("lattice", nullptr, nullptr);
+    // least-squares slope dP/dy of the rest pressure against -rho g
+    double my = 0, mp = 0, syy = 0, syp = 0;
+    for (std::size_t i = 0; i < y.size(); ++i) my += y[i], mp += rest[i];
+    my /= double(y.size()), mp /= double(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) syy += (y[i] - my) * (y[i] - my), syp += (y[i] - my) * (rest[i] - mp);
+    CHECK(syp / syy == Approx(-1000 * 9.81).epsilon(0.01));
+    // the closed box keeps the level of the first pass: mean pressure near 0 (not the 1e4-1e5 Pa of a free level)
+    CHECK(std::abs(mp) < 0.05 * 1000 * 9.81 * 2);
+    INFO("max speed after 40 steps: equilibrium " << uEquilibrium << ", lattice " << uLattice);
+    CHECK(uEquilibrium < 0.2 * uLattice);
+}
+
+TEST_CASE("the rest pressure survives the VTU round trip", "[unit][io]") {
+    ParticleSet<2> ps;
+    for (int i = 0; i < 10; ++i) ps.add(Vec<2>{{0.01 * i, 0}}, Vec<2>::zero(), 0, 0);
+    CaseFixture c(std::map<std::string, std::string>{});
+    std::filesystem::create_directories(c.dir());
+    const std::string file = c.dir() + "/particles.vtu";
+    writeParticles<2>(file, ps, 0);
+    CHECK(readParticles<2>(file).restPressure.empty());
+    for (int i = 0; i < 10; ++i) ps.restPressure.push_back(100.0 * i + 0.125);
+    writeParticles<2>(file, ps, 0);
+    CHECK(readParticles<2>(file).restPressure == ps.restPressure);
+}
+
+// compressibility.acousticDamping: the same column started from the lattice rings with its acoustic mode (period
+// 4 L / C_s = 0.18 s here); with the damping ratio 1 of its lowest mode the ringing is gone within two periods,
+// and the column settles at the same hydrostatic pressure.
+TEST_CASE("acoustic damping: the closed column's acoustic mode dies out, its hydrostatic state stays", "[unit][solver]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] = "spacing: 0.04\ndomain: {min: [0, 0], max: [1, 2]}\nregions:\n"
+                                   "  - {type: box, min: [0, 0], max: [1, 2], phase: water}\n";
+    files["constant/physicalProperties"] = "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3, compressible: true}\n";
+    struct Result { double umax, slope; };
+    auto run = [&](double xi) {
+        files["system/mpsSchemes"] = "gamma: 0.01\ncompressibility: {term: mixed, densityVariation: 0.01, acousticDamping: " +
+                                     std::to_string(xi) + "}\n";
+        CaseFixture c(files);
+        const CaseSettings s = readCase(c.dir());
+        SemiImplicitSolver<2> solver(s, generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes)), 0.0);
+        CHECK(solver.models().acousticDamping == (xi > 0));
+        Result r{0, 0};
+        for (int k = 0; k < 200; ++k) {
+            solver.advance(2e-3);
+            if (k < 150) continue;  // the last 0.1 s
+            // the column's mode moves the fluid as a whole: its mean vertical velocity
+            double vy = 0;
+            int count = 0;
+            for (std::size_t i = 0; i < solver.particles().size(); ++i)
+                if (solver.particles().kind[i] == fluidKind) vy += solver.particles().velocity[i][1], ++count;
+            r.umax = std::max(r.umax, std::abs(vy / count));
+        }
+        const ParticleSet<2>& p = solver.particles();
+        double my = 0, mp = 0, syy = 0, syp = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.kind[i] == fluidKind) my += p.position[i][1], mp += p.pressure[i], ++count;
+        my /= count, mp /= count;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.kind[i] == fluidKind)
+                syy += (p.position[i][1] - my) * (p.position[i][1] - my), syp += (p.position[i][1] - my) * (p.pressure[i] - mp);
+        r.slope = syp / syy;
+        return r;
+    };
+    const Result undamped = run(0), damped = run(1);
+    INFO("largest mean vertical velocity over t = 0.3-0.4 s: undamped " << undamped.umax << ", damped " << damped.umax
+         << "; pressure slope " << undamped.slope << ", " << damped.slope);
+    CHECK(damped.umax < 0.2 * undamped.umax);
+    CHECK(damped.slope == Approx(-1000 * 9.81).epsilon(0.03));
+}

@@ -86,6 +86,11 @@ expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
 expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
 expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
 expect mmpsSolver shiftingCapTooLarge system/mpsSchemes particleShifting "particleShifting: {enabled: true, maxShift: 2}" "expected a number in (0, 0.5]"
+expect mmpsSolver negativeAcousticDamping system/mpsSchemes compressibility "compressibility: {acousticDamping: -1}" "key 'compressibility.acousticDamping'"
+expect mmpsSolver unknownRestState system/mpsSchemes compressibility "compressibility: {restState: relaxed}" "key 'compressibility.restState'"
+# a restart with restState: equilibrium from a time written without it (the rest state cannot be rebuilt there)
+expect_case mmpsSolver restartWithoutRestPressure particles.vtu "point array is missing" \
+  'sed -i "s/mu: 1.0e-3}/mu: 1.0e-3, compressible: true}/" constant/physicalProperties && mmpsDictionary -case . system/controlDict -entry endTime -set 0.002 && mmpsDictionary -case . system/controlDict -entry writeInterval -set 0.001 && mmpsSolver -case . && printf "compressibility: {restState: equilibrium}\n" >> system/mpsSchemes && mmpsDictionary -case . system/controlDict -entry endTime -set 0.004 && printf "startFrom: latestTime\n" >> system/controlDict'
 # physicalProperties
 expect mmpsSolver noPhases constant/physicalProperties - 'gravity: [0, -9.81]\nphases: {}\n' "key 'phases'"
 expect mmpsSolver phaseWithoutRho constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {mu: 1.0e-3}\n' "key 'phases.water.rho'"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Divergence and write faults end with a clear message and keep what was computed:
-#  1  a run that blows up (risingBubble2D with reGradient 2.1 at l0 = 0.04, README "Known limitations") stops at the
+#  1  a run that blows up (risingBubble2D with reGradient 2.1 at l0 = 0.04 and, as the template was before, the gas
+#     alone compressible from the lattice state, undamped; README "Known limitations") stops at the
 #     speed guard: exit code 1, one error line naming the speed, the bound and the particle, the last good state
 #     as a time directory T/ (restartable) and the failing state as T'.failed/;
 #  2  the same with the guard off (maxSpeedRatio: 0) still ends cleanly, on NaN or a particle leaving the domain;
@@ -19,6 +20,14 @@ mmpsDictionary -case "$base" system/generateDict -entry spacing -set 0.04 > /dev
 mmpsDictionary -case "$base" system/controlDict -entry endTime -set 1.0 > /dev/null
 mmpsDictionary -case "$base" system/controlDict -entry writeInterval -set 0.1 > /dev/null
 mmpsGenerate -case "$base" > /dev/null || { echo "FAIL: generate"; exit 1; }
+# unstable: the gradient's radius 2.1 with the gas alone compressible (the template's liquid is compressible too)
+unstable() {
+  mmpsDictionary -case "$1" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
+  mmpsDictionary -case "$1" constant/physicalProperties -entry phases/liquid/compressible -set false > /dev/null
+  mmpsDictionary -case "$1" system/mpsSchemes -entry compressibility/densityVariation -set 0.01 > /dev/null
+  mmpsDictionary -case "$1" system/mpsSchemes -entry compressibility/restState -set lattice > /dev/null
+  mmpsDictionary -case "$1" system/mpsSchemes -entry compressibility/acousticDamping -set 0 > /dev/null
+}
 
 # check NAME TEXT: exit code 1, one stderr line with TEXT, a good time directory and a .failed one
 check() {
@@ -36,12 +45,12 @@ check() {
 }
 
 cp -r "$base" "$work/guard"
-mmpsDictionary -case "$work/guard" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
+unstable "$work/guard"
 mmpsSolver -case "$work/guard" > "$work/guard/log" 2> "$work/guard/stderr"
 check guard "times the physical bound" $?
 
 cp -r "$work/base" "$work/noGuard"
-mmpsDictionary -case "$work/noGuard" system/mpsSchemes -entry reGradient -set 2.1 > /dev/null
+unstable "$work/noGuard"
 printf 'maxSpeedRatio: 0\n' >> "$work/noGuard/system/controlDict"
 # With the template's mixed compressible term the unguarded run crawls on at dt ~ 1e-5 s for many minutes before NaN; the
 # paper's form of Eq. (11) takes it to NaN or out of the domain within seconds, which is what this case checks.

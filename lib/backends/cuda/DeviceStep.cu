@@ -120,11 +120,13 @@ struct DeviceState {
     // particle arrays (the CPU's ParticleSet) and the per-particle material
     DeviceArray<Vec<D>> position, velocity;
     DeviceArray<double> pressure;
+    DeviceArray<double> restPressure;  // empty unless compressibility.restState: equilibrium
     DeviceArray<std::int64_t> id;
     DeviceArray<int> kind, phase;
     DeviceArray<double> phaseRho, rho, smoothedRho, mu;
     // per-phase tables
-    DeviceArray<double> tableRho, tableMu, soundSpeed;
+    DeviceArray<double> tableRho, tableMu, soundSpeed, dampingTime;
+    DeviceArray<double> previousPressure;  // P^n, with acoustic damping
     // the step's work arrays
     DeviceArray<Vec<D>> uStar, uNew, acceleration, shift;
     DeviceArray<double> numberDensity, source, diagonal;
@@ -140,7 +142,7 @@ struct DeviceState {
     DeviceArray<double> val, b, x, r, z, p, q, invDiagonal;
     // reorder scratch and the last good state
     DeviceArray<Vec<D>> scratchVec, goodPosition, goodVelocity;
-    DeviceArray<double> scratchDouble, goodPressure;
+    DeviceArray<double> scratchDouble, goodPressure, goodRestPressure;
     DeviceArray<std::int64_t> scratchId, goodId;
     DeviceArray<int> scratchInt, goodKind, goodPhase;
     DeviceArray<int> flag;  // one int for atomics
@@ -379,6 +381,7 @@ struct DeviceState {
         };
         copy(position, goodPosition), copy(velocity, goodVelocity), copy(pressure, goodPressure);
         copy(id, goodId), copy(kind, goodKind), copy(phase, goodPhase);
+        if (restPressure.size()) copy(restPressure, goodRestPressure);
     }
 };
 
@@ -399,7 +402,9 @@ DeviceStep<D>::DeviceStep(const DeviceStepSetup<D>& setup, const ParticleSet<D>&
     const int n = m.n;
     m.position.upload(ps.position), m.velocity.upload(ps.velocity), m.pressure.upload(ps.pressure);
     m.id.upload(ps.id), m.kind.upload(ps.kind), m.phase.upload(ps.phase);
+    if (ps.restPressure.size() == ps.size()) m.restPressure.upload(ps.restPressure);
     m.tableRho.upload(setup.phaseRho), m.tableMu.upload(setup.phaseMu), m.soundSpeed.upload(setup.soundSpeed);
+    if (setup.acousticDamping) m.dampingTime.upload(setup.dampingTime), m.previousPressure.resize(n);
     m.phaseRho.resize(n), m.rho.resize(n), m.smoothedRho.resize(n), m.mu.resize(n);
     m.uStar.resize(n), m.uNew.resize(n), m.acceleration.resize(n);
     if (setup.particleShifting) m.shift.resize(n);
@@ -437,6 +442,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         m.permute(m.position, m.scratchVec), m.permute(m.velocity, m.scratchVec);
         m.permute(m.pressure, m.scratchDouble), m.permute(m.id, m.scratchId);
         m.permute(m.kind, m.scratchInt), m.permute(m.phase, m.scratchInt);
+        if (m.restPressure.size()) m.permute(m.restPressure, m.scratchDouble);
         m.grid.cellStart = m.cellStart.data(), m.grid.sorted = m.sorted.data();
         m.updateMaterial();
     }
@@ -511,22 +517,35 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         const bool compressible = s.compressible;
         const double* cs = m.soundSpeed.data();
         const double memory = s.compressibleMemory;
+        const double* rest = m.restPressure.size() ? m.restPressure.data() : nullptr;
+        const double* tb = s.acousticDamping ? m.dampingTime.data() : nullptr;
         forEachParticle(n, [=] __device__(int i) {
             nd[i] = numberDensity(i, v, c.reG, &count[i]);
             in[i] = 0, src[i] = 0;
             if (compressible) {
                 const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
-                diag[i] = ci > 0 ? 1.0 / (v.rho[i] * ci * ci * dt * dt) : 0.0;
+                // SemiImplicitSolver::assemblePressureEquation: acoustic damping solves for Q
+                const double d = ci > 0 ? 1.0 / (v.rho[i] * ci * ci * dt * dt) : 0.0;
+                const double beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
+                diag[i] = d / (1.0 + beta);
             }
             if (!carriesPressure(v.kind[i])) return;
             if (detect && isFreeSurface(nd[i], count[i], c.n0G, c.neighboursG, fs)) return;
             in[i] = 1;
             const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
             src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt);
-            if (compressible) src[i] += memory * diag[i] * v.pressure[i];  // P^n: the PPE has not run yet
+            // P^n (the PPE has not run yet) and the rest pressure: SemiImplicitSolver::assemblePressureEquation
+            if (compressible) {
+                const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
+                const double beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
+                src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +
+                          (rest ? diag[i] * (1.0 + beta) * (1.0 - memory) * rest[i] : 0.0);
+            }
         });
     }
     report.ppeAssembly += since(t0);
+    if (s.acousticDamping)
+        check(cudaMemcpy(m.previousPressure.data(), m.pressure.data(), m.pressure.bytes(), cudaMemcpyDeviceToDevice), "P^n");
     report.ppe = m.solvePressure(dt, report);
     if (!(report.ppe.residual <= 1.0)) return report;
 
@@ -539,6 +558,19 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         forEachParticle(n, [=] __device__(int i) {
             un[i] = v.kind[i] == fluidKind ? v.velocity[i] + pressureAcceleration(i, v, c, pst) * dt : Vec<D>::zero();
         });
+        if (s.acousticDamping) {  // SemiImplicitSolver::relaxPressure
+            double* p = m.pressure.data();
+            const double* pprev = m.previousPressure.data();
+            const double* tb = m.dampingTime.data();
+            const double* cs = m.soundSpeed.data();
+            const int* kd = m.kind.data();
+            const int* ph = m.phase.data();
+            forEachParticle(n, [=] __device__(int i) {
+                if (kd[i] != fluidKind || !(cs[ph[i]] > 0)) return;
+                const double beta = tb[ph[i]] / dt;
+                p[i] = (p[i] + beta * pprev[i]) / (1.0 + beta);
+            });
+        }
         Vec<D>* u = m.velocity.data();
         if (s.collision) {
             const ParticleView<D> vn = m.view(un);
@@ -650,6 +682,7 @@ void DeviceStep<D>::download(ParticleSet<D>& ps, std::vector<double>* numberDens
     ps.resize(m.n);
     m.position.download(ps.position), m.velocity.download(ps.velocity), m.pressure.download(ps.pressure);
     m.id.download(ps.id), m.kind.download(ps.kind), m.phase.download(ps.phase);
+    if (m.restPressure.size()) m.restPressure.download(ps.restPressure);
     if (numberDensity) m.numberDensity.download(*numberDensity);
     if (density) m.rho.download(*density);
     if (curvature && m.s.surfaceTension) m.kappa.download(*curvature);
@@ -664,6 +697,7 @@ void DeviceStep<D>::downloadGood(ParticleSet<D>& ps) const {
     ps.resize(m.goodPosition.size());
     m.goodPosition.download(ps.position), m.goodVelocity.download(ps.velocity), m.goodPressure.download(ps.pressure);
     m.goodId.download(ps.id), m.goodKind.download(ps.kind), m.goodPhase.download(ps.phase);
+    if (m.goodRestPressure.size()) m.goodRestPressure.download(ps.restPressure);
 }
 
 template class DeviceStep<2>;

@@ -38,6 +38,8 @@ struct DeviceStepSetup {
     SurfaceTensionTable table;
     SurfaceTensionParameters surface;
     std::vector<double> phaseRho, phaseMu, soundSpeed;  // per phase
+    bool acousticDamping = false;
+    std::vector<double> dampingTime;                      // per phase (SemiImplicitSolver::relaxPressure)
     double wallRho = 0, wallMu = 0;                       // walls and dummies: the densest phase's values
     Vec<D> gridLower, gridUpper;
     double cellSize = 0;
