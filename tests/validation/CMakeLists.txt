@@ -24,31 +24,30 @@ add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
 # curvature of a lattice sphere is -1.5 % off (unit test), which this limit covers.
 add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
-# The template: both phases compressible (densityVariation 5e-4) from the hydrostatic rest state, mixed form of
-# Eq. (11). Measured here in two runs (densityVariation 5e-4 and 1e-4): y_c(3) +0.2, +1.2 %; v_max1 +4.2, +4.9 %;
-# v_max2 -1.8, +1.1 %; rise-velocity L1 4.4, 4.5 %; largest bubble-area change 3.7, 2.3 % (within 0.7 % to t = 2.5,
-# then the skirt's filaments break off and the contour loses them). The limits leave room for the particle noise
-# of the rise velocity (rms 0.005 m/s about dy_c/dt), which moves the peaks by a few per cent from run to run:
-# y_c(3) 2 %, v_max1 8 %, v_max2 6 %, L1 6 %, area 5 % (with the gas alone compressible the area fell 12.6 %).
-# The time of v_max1 is not checked: the first peak is a plateau from t = 0.7 to 1.0 and the noise picks its
-# time (measured +33, +27 %; TP2D 0.733).
+# The template: both phases compressible (densityVariation 5e-4) from the hydrostatic rest state, acoustic damping 1,
+# mixed form of Eq. (11). Measured here (125 s): y_c(3) +0.9 %, v_max1 +4.4 %, v_max2 -0.8 %, rise-velocity L1
+# 4.3 %, largest bubble-area change 3.4 % (within 0.7 % to t = 2.5, then the skirt's filaments break off and the
+# contour loses them); without the damping, in two runs (densityVariation 5e-4, 1e-4): +0.2, +1.2 %; +4.2, +4.9 %;
+# -1.8, +1.1 %; 4.4, 4.5 %; 3.7, 2.3 %. The limits leave room for the particle noise of the rise velocity, which
+# moves the peaks by a few per cent from one setting to the next: y_c(3) 2 %, v_max1 8 %, v_max2 6 %, L1 6 %,
+# area 5 % (with the gas alone compressible the area fell 12.6 %). The time of v_max1 is not checked: the first
+# peak is a plateau from t = 0.7 to 1.0 and the noise picks its time (measured +35 %, +33 %, +27 %; TP2D 0.733).
 add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
          "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.08" "v_max2.rel_error<=0.06" "v_c_L1<=0.06"
          "area_change<=0.05")
 # Rising bubble 3D (Adelsberger case 2) at l0 = 0.0625 (d/l0 = 8, 23040 particles), to t = 1 (about 225 steps of
-# the capillary limit; 250-365 s on one core shared with other runs), against DROPS. Not to t = 3: at d/l0 = 8 the
-# bubble sheds satellites from t = 1.3 and its gas particles scatter into the liquid after t = 1.6 (no contour is
-# left by t = 2.7), so y_c(3) would test the break-up, not the rise. Measured in three runs (dt 4e-3; the capillary
-# 4.4e-3; the same with the compressible term's mixed form): y_c(1) -2.8, -2.5, -2.5 %; v_max +3.6, +4.5, +3.1 %;
-# rise-velocity L1 5.4, 5.2, 5.4 %; sphericity(1) -0.1, -0.7, +0.1 % (L1 0.5, 0.4, 0.5 %); one bubble. Limits:
-# y_c(1) 5 %, v_max 8 %, L1 8 %, sphericity 3 % (L1 2 %): room for the particle noise of the rise velocity (rms
-# 0.005-0.01 m/s about dy_c/dt), which moves the peak by a few per cent from run to run. The time of v_max is not
-# checked: at this spacing the peak is a plateau from t = 0.5 to 0.75 (measured +36, +38, +37 %).
-# The gas volume is NOT conserved (contour volume -10.7, -11.4, -11.6 %; the 2D loss, README "Known limitations");
-# the 15 % limit only guards against it getting worse.
+# the capillary limit; 166 s on one core), against DROPS. Not to t = 3: at d/l0 = 8 the bubble sheds satellites
+# from t = 1.7 (9 contours at t = 3, y_c(3) -6.5 %), so y_c(3) would test the break-up, not the rise.
+# The template: both phases compressible from the hydrostatic rest state, acoustic damping 1, mixed form of Eq. (11).
+# Measured: y_c(1) -3.3 %, v_max -1.4 % (its time -0.6 %), rise-velocity L1 6.2 %, sphericity(1) +0.9 % (L1 0.5 %),
+# one bubble, contour volume within 1.1 %. With the gas alone compressible (three runs) y_c(1) -2.5 to -2.8 %, v_max
+# +3.1 to +4.5 % with its time +37 %, L1 5.2-5.4 %, and the contour volume fell 10.7-11.6 %.
+# Limits: y_c(1) 5 %, v_max 8 %, L1 8 %, sphericity 3 % (L1 2 %): room for the particle noise of the rise velocity
+# (rms 0.005-0.01 m/s about dy_c/dt), which moves the peak by a few per cent from one setting to the next; the
+# volume 3 % (the issue's 2 % is for the default spacing; this is d/l0 = 8).
 add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.0625 system/controlDict:endTime=1.0 --
          "y_c_end.rel_error<=0.05" "v_max.rel_error<=0.08" "v_c_L1<=0.08" "sphericity_end.rel_error<=0.03"
-         "sphericity_L1<=0.02" "bubbles_end>=1" "bubbles_end<=1" "volume_change<=0.15")
+         "sphericity_L1<=0.02" "bubbles_end>=1" "bubbles_end<=1" "volume_change<=0.03")
 # Bubble swarm 3D (27 bubbles, Bo = 12.5) at l0 = 0.9 mm (R/l0 = 1.7, 132800 particles) for 0.02 s (10 steps, 170 s
 # on one shared core): that it runs. Checked: the 27 bubbles are found at the start and are still 27 at the end, no
 # fluid particle is lost, the heavy phase keeps its volume within 1 % (measured +0.34 %), the light phase within 5 %
