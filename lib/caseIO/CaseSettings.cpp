@@ -252,9 +252,12 @@ std::vector<Region> bubbleLattice(const DictEntry& e, const GenerateSettings& g,
 
 GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProperties* physics) {
     const DictEntry d = readDictionary(caseDir, "system/generateDict");
-    d.allowKeys({"spacing", "domain", "boundary", "regions"});
+    d.allowKeys({"spacing", "domain", "boundary", "regions", "jitter", "jitterSeed"});
     GenerateSettings g;
     g.spacing = positive(d, "spacing");
+    g.jitter = d.has("jitter") ? nonNegative(d, "jitter") : d.get("jitter", 0.0);
+    if (g.jitter > 0.1) d.at("jitter").fail("expected a fraction of the spacing between 0 and 0.1");
+    g.jitterSeed = d.get("jitterSeed", 1);
     const DictEntry dom = d.at("domain");
     dom.requireMap();
     dom.allowKeys({"min", "max"});

@@ -122,6 +122,10 @@ struct GenerateSettings {
                                    {BoundaryType::noSlip, BoundaryType::noSlip},
                                    {BoundaryType::noSlip, BoundaryType::noSlip}};
     std::vector<Region> regions;
+    // Fluid particles moved off the lattice by jitter l0 u, u uniform in [-1, 1] per component (seeded): breaks the
+    // lattice's mirror symmetry, which holds particles on a symmetry axis (README, "Case templates").
+    double jitter = 0;
+    int jitterSeed = 1;
 };
 
 struct Phase {

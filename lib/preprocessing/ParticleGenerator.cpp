@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 namespace mmps {
 
@@ -59,6 +60,8 @@ ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& bo
     ParticleSet<D> ps;
     const double l0 = box.spacing;
     const int m = box.wallLayers;
+    std::mt19937 jitterEngine{static_cast<std::uint32_t>(g.jitterSeed)};
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
     int lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
     for (int k = 0; k < D; ++k) lo[k] = -m, hi[k] = box.cells[k] + m;
     for (int c = lo[2]; c < hi[2]; ++c)
@@ -82,6 +85,8 @@ ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& bo
                 if (!owner || owner->empty) continue;
                 Vec<D> u;
                 for (int k = 0; k < D; ++k) u[k] = owner->velocity[k];
+                if (g.jitter > 0)  // after the region test, so that jitter does not change which particles exist
+                    for (int k = 0; k < D; ++k) x[k] += g.jitter * l0 * unit(jitterEngine);
                 ps.add(x, u, owner->phase, fluidKind);
             }
     return ps;

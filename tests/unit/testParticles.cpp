@@ -267,3 +267,30 @@ TEST_CASE("acoustic damping: the closed column's acoustic mode dies out, its hyd
     CHECK(damped.umax < 0.2 * undamped.umax);
     CHECK(damped.slope == Approx(-1000 * 9.81).epsilon(0.03));
 }
+
+TEST_CASE("jitter moves fluid particles off the lattice by at most jitter l0, reproducibly", "[unit][generate]") {
+    auto files = mmps::test::damBreakDictionaries();
+    auto generate = [&](const std::string& extra) {
+        files["system/generateDict"] = "spacing: 0.02\ndomain: {min: [0, 0], max: [0.4, 0.3]}\n" + extra +
+                                       "regions:\n  - {type: box, min: [0, 0], max: [0.1, 0.2], phase: water}\n";
+        CaseFixture c(files);
+        const CaseSettings s = readCase(c.dir());
+        return generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
+    };
+    const ParticleSet<2> lattice = generate(""), a = generate("jitter: 0.01\n"), b = generate("jitter: 0.01\n"),
+                         other = generate("jitter: 0.01\njitterSeed: 7\n");
+    REQUIRE(a.size() == lattice.size());
+    double largest = 0, otherDifference = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        for (int k = 0; k < 2; ++k) {
+            const double d = std::abs(a.position[i][k] - lattice.position[i][k]);
+            if (a.kind[i] != fluidKind) CHECK(d == 0.0);  // walls and dummies stay on the lattice
+            largest = std::max(largest, d);
+            CHECK(a.position[i][k] == b.position[i][k]);
+            otherDifference = std::max(otherDifference, std::abs(a.position[i][k] - other.position[i][k]));
+        }
+    }
+    CHECK(largest <= 0.01 * 0.02);
+    CHECK(largest > 0.005 * 0.02);
+    CHECK(otherDifference > 0);
+}

@@ -25,13 +25,15 @@ add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
 add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
 # The template: both phases compressible (densityVariation 5e-4) from the hydrostatic rest state, acoustic damping 1,
-# mixed form of Eq. (11). Measured here (125 s): y_c(3) +0.9 %, v_max1 +4.4 %, v_max2 -0.8 %, rise-velocity L1
-# 4.3 %, largest bubble-area change 3.4 % (within 0.7 % to t = 2.5, then the skirt's filaments break off and the
-# contour loses them); without the damping, in two runs (densityVariation 5e-4, 1e-4): +0.2, +1.2 %; +4.2, +4.9 %;
-# -1.8, +1.1 %; 4.4, 4.5 %; 3.7, 2.3 %. The limits leave room for the particle noise of the rise velocity, which
+# mixed form of Eq. (11), particles 1e-3 l0 off the lattice. Measured here (193 s on one thread): y_c(3) +1.7 %,
+# v_max1 +3.7 % (at +3.4 %), v_max2 +3.6 %, rise-velocity L1 4.6 %, largest bubble-area change 2.4 % (after t = 2.5
+# the skirt's filaments break off and the contour loses them). On the exact lattice: +0.9 %, +4.4 %, -0.8 %, 4.3 %,
+# 3.4 %; without the damping (densityVariation 5e-4, 1e-4): +0.2, +1.2 %; +4.2, +4.9 %; -1.8, +1.1 %; 4.4, 4.5 %;
+# 3.7, 2.3 %. The limits leave room for the particle noise of the rise velocity, which
 # moves the peaks by a few per cent from one setting to the next: y_c(3) 2 %, v_max1 8 %, v_max2 6 %, L1 6 %,
 # area 5 % (with the gas alone compressible the area fell 12.6 %). The time of v_max1 is not checked: the first
-# peak is a plateau from t = 0.7 to 1.0 and the noise picks its time (measured +35 %, +33 %, +27 %; TP2D 0.733).
+# peak is a plateau from t = 0.7 to 1.0 and the noise picks its time (measured +3.4 %, and +35, +33, +27 % on the
+# exact lattice; TP2D 0.733).
 add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
          "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.08" "v_max2.rel_error<=0.06" "v_c_L1<=0.06"
          "area_change<=0.05")

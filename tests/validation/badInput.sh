@@ -86,6 +86,7 @@ expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
 expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
 expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
 expect mmpsSolver shiftingCapTooLarge system/mpsSchemes particleShifting "particleShifting: {enabled: true, maxShift: 2}" "expected a number in (0, 0.5]"
+expect mmpsGenerate jitterTooLarge system/generateDict jitter 0.5 "key 'jitter'"
 expect mmpsSolver negativeAcousticDamping system/mpsSchemes compressibility "compressibility: {acousticDamping: -1}" "key 'compressibility.acousticDamping'"
 expect mmpsSolver unknownRestState system/mpsSchemes compressibility "compressibility: {restState: relaxed}" "key 'compressibility.restState'"
 # a restart with restState: equilibrium from a time written without it (the rest state cannot be rebuilt there)
