@@ -40,9 +40,10 @@ add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
 # Rising bubble 3D (Adelsberger case 2) at l0 = 0.0625 (d/l0 = 8, 23040 particles), to t = 1 (about 225 steps of
 # the capillary limit; 166 s on one core), against DROPS. Not to t = 3: at d/l0 = 8 the bubble sheds satellites
 # from t = 1.7 (9 contours at t = 3, y_c(3) -6.5 %), so y_c(3) would test the break-up, not the rise.
-# The template: both phases compressible from the hydrostatic rest state, acoustic damping 1, mixed form of Eq. (11).
-# Measured: y_c(1) -3.3 %, v_max -1.4 % (its time -0.6 %), rise-velocity L1 6.2 %, sphericity(1) +0.9 % (L1 0.5 %),
-# one bubble, contour volume within 1.1 %. With the gas alone compressible (three runs) y_c(1) -2.5 to -2.8 %, v_max
+# The template: both phases compressible from the hydrostatic rest state, acoustic damping 1, mixed form of Eq. (11),
+# particles 1e-3 l0 off the lattice. Measured (217 s, 2 threads): y_c(1) -2.7 %, v_max -0.8 % (its time -4.1 %),
+# rise-velocity L1 4.9 %, sphericity(1) +0.5 % (L1 0.7 %), one bubble, contour volume within 2.6 %; on the exact
+# lattice -3.3 %, -1.4 %, 6.2 %, +0.9 %, 1.1 %. With the gas alone compressible (three runs) y_c(1) -2.5 to -2.8 %, v_max
 # +3.1 to +4.5 % with its time +37 %, L1 5.2-5.4 %, and the contour volume fell 10.7-11.6 %.
 # Limits: y_c(1) 5 %, v_max 8 %, L1 8 %, sphericity 3 % (L1 2 %): room for the particle noise of the rise velocity
 # (rms 0.005-0.01 m/s about dy_c/dt), which moves the peak by a few per cent from one setting to the next; the
@@ -61,7 +62,7 @@ add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDi
          "bubble_volume_change<=0.10")
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D PROPERTIES LABELS validation TIMEOUT 900)
 
-# Stiff settings (label "stability", run with ctest -L stability; Alltest leaves it out, see below): each run
+# Stiff settings (label "stability"; ./Alltest runs them, ./Alltest --stability only them): each run
 # must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's
 # volume within 2 % (the issue's limits); the speed bound, smallest distance and stranded count are reported.
 # Density ratio 1000 with viscosity ratio 100: risingBubble2D at l0 = 0.04 to t = 1.
