@@ -36,7 +36,8 @@ check() {
   [ "$rc" -eq 1 ] || fail "$1: exit code $rc, expected 1"
   [ "$lines" -eq 1 ] || fail "$1: $lines error lines, expected 1"
   grep -q "$text" "$c/stderr" || fail "$1: the error does not say '$text': $(cat "$c/stderr")"
-  grep -q "particle id" "$c/stderr" || fail "$1: the error does not name the particle"
+  # a PPE that diverges is not one particle's fault: its message names the time and the residual instead
+  grep -q "particle id\|pressure Poisson equation diverged at t = " "$c/stderr" || fail "$1: the error does not name the particle"
   local failed; failed=$(ls -d "$c"/*.failed 2>/dev/null | head -1)
   [ -n "$failed" ] && [ -f "$failed/particles.vtu" ] || fail "$1: no T.failed/particles.vtu"
   local good; good=$(grep -o "last good state is [^ ]*" "$c/log" | sed 's/.* is //; s|/$||')
