@@ -167,6 +167,24 @@ TEST_CASE("hydrostatic start: one step keeps particles still and pressure positi
     CHECK(pBottom / nBottom == Approx(1000 * 9.81 * 0.4).epsilon(0.05));
 }
 
+namespace {
+// Least-squares slope and mean of p against y over the fluid particles of ps (`field`: one value per particle).
+struct LinearFit { double slope, mean; };
+LinearFit fluidFit(const ParticleSet<2>& ps, const std::vector<double>& field) {
+    double my = 0, mp = 0, syy = 0, syp = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluidKind) my += ps.position[i][1], mp += field[i], ++count;
+    my /= count, mp /= count;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluidKind) {
+            const double dy = ps.position[i][1] - my;
+            syy += dy * dy, syp += dy * (field[i] - mp);
+        }
+    return {syp / syy, mp};
+}
+} // namespace
+
 // compressibility.restState: equilibrium. A closed box filled with a compressible liquid: the rest pressure is the
 // hydrostatic column (the first PPE pass alone gives 87 % of rho g at this spacing), and the run starts at rest,
 // where the lattice start (P = 0 unstressed) first compresses under its own weight.
@@ -175,7 +193,7 @@ TEST_CASE("rest pressure: a closed compressible column starts in hydrostatic equ
     files["system/generateDict"] = "spacing: 0.04\ndomain: {min: [0, 0], max: [1, 2]}\nregions:\n"
                                    "  - {type: box, min: [0, 0], max: [1, 2], phase: water}\n";
     files["constant/physicalProperties"] = "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3, compressible: true}\n";
-    auto maxSpeedAfterSteps = [&](const std::string& restState, std::vector<double>* rest, std::vector<double>* y) {
+    auto maxSpeedAfterSteps = [&](const std::string& restState, LinearFit* rest) {
         files["system/mpsSchemes"] = "gamma: 0.01\ncompressibility: {term: mixed, densityVariation: 0.01, restState: " +
                                      restState + "}\n";
         CaseFixture c(files);
@@ -185,8 +203,7 @@ TEST_CASE("rest pressure: a closed compressible column starts in hydrostatic equ
         const ParticleSet<2>& p = solver.particles();
         if (rest) {
             REQUIRE(p.restPressure.size() == p.size());
-            for (std::size_t i = 0; i < p.size(); ++i)
-                if (p.kind[i] == fluidKind) rest->push_back(p.restPressure[i]), y->push_back(p.position[i][1]);
+            *rest = fluidFit(p, p.restPressure);
         }
         for (int k = 0; k < 40; ++k) solver.advance(2e-3);
         double umax = 0;
@@ -194,17 +211,13 @@ TEST_CASE("rest pressure: a closed compressible column starts in hydrostatic equ
             if (p.kind[i] == fluidKind) umax = std::max(umax, norm(p.velocity[i]));
         return umax;
     };
-    std::vector<double> rest, y;
-    const double uEquilibrium = maxSpeedAfterSteps("equilibrium", &rest, &y);
-    const double uLattice = maxSpeedAfterSteps("lattice", nullptr, nullptr);
+    LinearFit rest{0, 0};
+    const double uEquilibrium = maxSpeedAfterSteps("equilibrium", &rest);
+    const double uLattice = maxSpeedAfterSteps("lattice", nullptr);
     // least-squares slope dP/dy of the rest pressure against -rho g
-    double my = 0, mp = 0, syy = 0, syp = 0;
-    for (std::size_t i = 0; i < y.size(); ++i) my += y[i], mp += rest[i];
-    my /= double(y.size()), mp /= double(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) syy += (y[i] - my) * (y[i] - my), syp += (y[i] - my) * (rest[i] - mp);
-    CHECK(syp / syy == Approx(-1000 * 9.81).epsilon(0.01));
+    CHECK(rest.slope == Approx(-1000 * 9.81).epsilon(0.01));
     // the closed box keeps the level of the first pass: mean pressure near 0 (not the 1e4-1e5 Pa of a free level)
-    CHECK(std::abs(mp) < 0.05 * 1000 * 9.81 * 2);
+    CHECK(std::abs(rest.mean) < 0.05 * 1000 * 9.81 * 2);
     INFO("max speed after 40 steps: equilibrium " << uEquilibrium << ", lattice " << uLattice);
     CHECK(uEquilibrium < 0.2 * uLattice);
 }
@@ -249,16 +262,7 @@ TEST_CASE("acoustic damping: the closed column's acoustic mode dies out, its hyd
                 if (solver.particles().kind[i] == fluidKind) vy += solver.particles().velocity[i][1], ++count;
             r.umax = std::max(r.umax, std::abs(vy / count));
         }
-        const ParticleSet<2>& p = solver.particles();
-        double my = 0, mp = 0, syy = 0, syp = 0;
-        int count = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.kind[i] == fluidKind) my += p.position[i][1], mp += p.pressure[i], ++count;
-        my /= count, mp /= count;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (p.kind[i] == fluidKind)
-                syy += (p.position[i][1] - my) * (p.position[i][1] - my), syp += (p.position[i][1] - my) * (p.pressure[i] - mp);
-        r.slope = syp / syy;
+        r.slope = fluidFit(solver.particles(), solver.particles().pressure).slope;
         return r;
     };
     const Result undamped = run(0), damped = run(1);

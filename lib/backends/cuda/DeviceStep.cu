@@ -522,11 +522,12 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         forEachParticle(n, [=] __device__(int i) {
             nd[i] = numberDensity(i, v, c.reG, &count[i]);
             in[i] = 0, src[i] = 0;
+            double beta = 0;  // acoustic damping of this particle's phase
             if (compressible) {
                 const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
                 // SemiImplicitSolver::assemblePressureEquation: acoustic damping solves for Q
                 const double d = ci > 0 ? 1.0 / (v.rho[i] * ci * ci * dt * dt) : 0.0;
-                const double beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
+                beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
                 diag[i] = d / (1.0 + beta);
             }
             if (!carriesPressure(v.kind[i])) return;
@@ -535,12 +536,9 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
             src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt);
             // P^n (the PPE has not run yet) and the rest pressure: SemiImplicitSolver::assemblePressureEquation
-            if (compressible) {
-                const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
-                const double beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
+            if (compressible)
                 src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +
                           (rest ? diag[i] * (1.0 + beta) * (1.0 - memory) * rest[i] : 0.0);
-            }
         });
     }
     report.ppeAssembly += since(t0);
