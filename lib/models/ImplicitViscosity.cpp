@@ -3,7 +3,11 @@
 #include "models/Viscosity.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <utility>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace mmps {
 
@@ -16,26 +20,71 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     for (int i = 0; i < n; ++i)
         if (p.kind[i] == fluidKind) row_[i] = int(particle_.size()), particle_.push_back(i);
     const int rows = int(particle_.size());
+
+    // The pairs of every row, found once for the D components (only their image signs differ) and in parallel:
+    // thread t takes the rows [rows t / T, rows (t + 1) / T) and keeps their pairs in visiting order, so that the
+    // matrices below are summed in the same order whatever the thread count.
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    pairs_.resize(threads);
+    pairCount_.assign(rows, 0);
+    int used = 1;
+#pragma omp parallel
+    {
+        int t = 0, T = 1;
+#ifdef _OPENMP
+        t = omp_get_thread_num(), T = omp_get_num_threads();
+#endif
+#pragma omp single
+        used = T;
+        std::vector<Pair>& out = pairs_[t];
+        out.clear();
+        const int begin = int(std::int64_t(rows) * t / T), end = int(std::int64_t(rows) * (t + 1) / T);
+        for (int r = begin; r < end; ++r) {
+            const int i = particle_[r];
+            const std::size_t before = out.size();
+            forEachViscousPair(i, p, c, walls, [&](int j, const double* sign, double a) {
+                Pair q;
+                q.column = j == i ? -1 : row_[j];  // -1: i's own image
+                q.a = a;
+                for (int k = 0; k < D; ++k) q.sign[k] = sign[k] < 0 ? -1 : 1;
+                out.push_back(q);
+            });
+            pairCount_[r] = int(out.size() - before);
+        }
+    }
+
     SolveResult worst;  // the largest residual of the D solves, their iterations summed
     std::vector<std::pair<int, double>> offDiagonal;
+    std::vector<Eigen::Triplet<double>> entries;
     for (int k = 0; k < D; ++k) {
         // Rows of component k: the image signs differ between components (free-slip walls), so each has its matrix.
-        std::vector<Eigen::Triplet<double>> entries;
+        entries.clear();
         entries.reserve(std::size_t(rows) * 24);
         b_.resize(rows), x_.resize(rows);
-        for (int r = 0; r < rows; ++r) {
-            const int i = particle_[r];
-            double diag = p.rho[i] / dt;
-            offDiagonal.clear();
-            forEachViscousPair(i, p, c, walls, [&](int j, const double* sign, double a) {
-                diag += a;
-                if (j == i) diag -= sign[k] * a;  // i's own image
-                else offDiagonal.emplace_back(row_[j], -sign[k] * a);
-            });
-            entries.emplace_back(r, r, diag);
-            for (const auto& [col, v] : offDiagonal) entries.emplace_back(r, col, v);
-            b_[r] = p.rho[i] * (p.velocity[i][k] / dt + acceleration[i][k]);
-            x_[r] = p.velocity[i][k];
+        int r = 0;
+        for (int t = 0; t < used; ++t) {
+            std::size_t q = 0;
+            const std::vector<Pair>& list = pairs_[t];
+            const int end = int(std::int64_t(rows) * (t + 1) / used);
+            for (; r < end; ++r) {
+                const int i = particle_[r];
+                double diag = p.rho[i] / dt;
+                offDiagonal.clear();
+                for (const std::size_t last = q + pairCount_[r]; q < last; ++q) {
+                    const Pair& pair = list[q];
+                    diag += pair.a;
+                    const double sign = pair.sign[k];
+                    if (pair.column < 0) diag -= sign * pair.a;
+                    else offDiagonal.emplace_back(pair.column, -sign * pair.a);
+                }
+                entries.emplace_back(r, r, diag);
+                for (const auto& [col, v] : offDiagonal) entries.emplace_back(r, col, v);
+                b_[r] = p.rho[i] * (p.velocity[i][k] / dt + acceleration[i][k]);
+                x_[r] = p.velocity[i][k];
+            }
         }
         A_.resize(rows, rows);
         A_.setFromTriplets(entries.begin(), entries.end());  // sums the duplicates of several images of one j
@@ -43,7 +92,7 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
         const int iterations = worst.iterations + res.iterations;
         if ((worst.converged && !res.converged) || (worst.converged == res.converged && res.residual > worst.residual)) worst = res;
         worst.iterations = iterations;
-        for (int r = 0; r < rows; ++r) uStar[particle_[r]][k] = x_[r];
+        for (int row = 0; row < rows; ++row) uStar[particle_[row]][k] = x_[row];
     }
     return worst;
 }

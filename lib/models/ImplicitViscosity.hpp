@@ -24,8 +24,16 @@ public:
                         const std::vector<Vec<D>>& acceleration, std::vector<Vec<D>>& uStar);
 
 private:
+    // One pair of forEachViscousPair: the matrix column of j (-1 for i's own image), a_ij and the image signs
+    // (each +-1: Eqs. 22-23 reflect or keep a component), packed in 16 bytes.
+    struct Pair {
+        double a;
+        int column;
+        signed char sign[D];
+    };
     SymmetricSolver solver_;
-    std::vector<int> row_, particle_;
+    std::vector<int> row_, particle_, pairCount_;
+    std::vector<std::vector<Pair>> pairs_;  // per thread, in row order
     Eigen::SparseMatrix<double> A_;
     Eigen::VectorXd b_, x_;
 };

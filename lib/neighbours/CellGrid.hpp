@@ -1,5 +1,5 @@
 // Cell-list neighbour search. Particles are bucketed by cell (counting sort, O(N)); a query visits
-// the 3^D cells around a point. The View is a plain struct of pointers, usable in host and device code.
+// the rows of cells that its sphere crosses. The View is a plain struct of pointers, usable in host and device code.
 #pragma once
 #include "core/Vec.hpp"
 
@@ -10,7 +10,7 @@ namespace mmps {
 template <int D>
 struct CellGridView {
     Vec<D> origin;        // lower corner of cell (0, 0, 0)
-    double cellSize = 0;  // >= the largest kernel radius
+    double cellSize = 0;  // any size; the solver takes the largest kernel radius
     int dims[D];
     const int* cellStart = nullptr;   // size cells+1: particles of cell c are sorted[cellStart[c] .. cellStart[c+1])
     const int* sorted = nullptr;      // particle indices ordered by cell
@@ -25,45 +25,54 @@ struct CellGridView {
         return l;
     }
 
-    // Calls f(j, x_j - x, |x_j - x|) for every particle j with |x_j - x| < radius (radius <= cellSize),
-    // including the particle at x itself if there is one: callers skip j == i.
+    // Calls f(j, x_j - x, |x_j - x|) for every particle j with |x_j - x| < radius (any radius; the cells are
+    // usually a fraction of the largest kernel radius), including the particle at x itself if there is one:
+    // callers skip j == i. Why rows: cells are numbered x-fastest, so the cells of one (y, z) row that the sphere
+    // crosses hold one contiguous run of `sorted`; the rows and cells the sphere misses are skipped. With cells of
+    // the radius' size it visits the particles of the 3^D cells around x in the same order as a cell-by-cell loop.
     template <class F>
     MMPS_HD void forEachNear(const Vec<D>* position, const Vec<D>& x, double radius, F&& f) const {
-        int c0[D];
-        for (int k = 0; k < D; ++k) c0[k] = cellCoord(x[k], k);
         const double r2max = radius * radius;
-        int c[D];
+        const int ylo = cellCoord(x[1] - radius, 1), yhi = cellCoord(x[1] + radius, 1);
         if constexpr (D == 2) {
-            for (int b = -1; b <= 1; ++b) {
-                c[1] = c0[1] + b;
-                if (c[1] < 0 || c[1] >= dims[1]) continue;
-                for (int a = -1; a <= 1; ++a) {
-                    c[0] = c0[0] + a;
-                    if (c[0] < 0 || c[0] >= dims[0]) continue;
-                    visitCell(linear(c), position, x, r2max, f);
-                }
+            for (int cy = ylo; cy <= yhi; ++cy) {
+                const double dy = slabDistance(x[1], cy, 1);
+                const double rx2 = r2max - dy * dy;
+                if (rx2 >= 0) visitRow(cy * dims[0], position, x, sqrt(rx2), r2max, f);
             }
         } else {
-            for (int e = -1; e <= 1; ++e) {
-                c[2] = c0[2] + e;
-                if (c[2] < 0 || c[2] >= dims[2]) continue;
-                for (int b = -1; b <= 1; ++b) {
-                    c[1] = c0[1] + b;
-                    if (c[1] < 0 || c[1] >= dims[1]) continue;
-                    for (int a = -1; a <= 1; ++a) {
-                        c[0] = c0[0] + a;
-                        if (c[0] < 0 || c[0] >= dims[0]) continue;
-                        visitCell(linear(c), position, x, r2max, f);
-                    }
+            const int zlo = cellCoord(x[2] - radius, 2), zhi = cellCoord(x[2] + radius, 2);
+            for (int cz = zlo; cz <= zhi; ++cz) {
+                const double dz = slabDistance(x[2], cz, 2);
+                const double ryz2 = r2max - dz * dz;
+                if (ryz2 < 0) continue;
+                for (int cy = ylo; cy <= yhi; ++cy) {
+                    const double dy = slabDistance(x[1], cy, 1);
+                    const double rx2 = ryz2 - dy * dy;
+                    if (rx2 >= 0) visitRow((cz * dims[1] + cy) * dims[0], position, x, sqrt(rx2), r2max, f);
                 }
             }
         }
     }
 
 private:
+    // Distance from coordinate x to the slab of cell c along axis k, made a hair shorter so that rounding never
+    // drops a particle that cellCoord put in that cell; the edge cells reach to infinity, since cellCoord
+    // clamps points outside the grid into them.
+    MMPS_HD double slabDistance(double x, int c, int k) const {
+        const double lower = origin[k] + c * cellSize, upper = lower + cellSize;
+        double d = 0;
+        if (c > 0 && x < lower) d = lower - x;
+        else if (c < dims[k] - 1 && x > upper) d = x - upper;
+        d -= 1e-9 * cellSize;
+        return d > 0 ? d : 0.0;
+    }
+    // The particles of one row (first cell `rowStart`) whose x-cells meet [x - rx, x + rx].
     template <class F>
-    MMPS_HD void visitCell(int cell, const Vec<D>* position, const Vec<D>& x, double r2max, F& f) const {
-        for (int s = cellStart[cell]; s < cellStart[cell + 1]; ++s) {
+    MMPS_HD void visitRow(int rowStart, const Vec<D>* position, const Vec<D>& x, double rx, double r2max, F& f) const {
+        const int first = cellStart[rowStart + cellCoord(x[0] - rx, 0)];
+        const int last = cellStart[rowStart + cellCoord(x[0] + rx, 0) + 1];
+        for (int s = first; s < last; ++s) {
             const int j = sorted[s];
             const Vec<D> d = position[j] - x;
             const double r2 = norm2(d);

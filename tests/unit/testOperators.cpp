@@ -100,20 +100,37 @@ TEMPLATE_TEST_CASE_SIG("gradient Eq. (5) of a linear field and Laplacian Eq. (7)
 TEMPLATE_TEST_CASE_SIG("cell-grid neighbour search equals brute force", "[unit][neighbours]", ((int D), D), 2, 3) {
     const double l0 = 0.1, re = 3.1 * l0;
     Lattice<D> lat(D == 2 ? 30 : 12, l0, re, 0.4, 3);
-    std::size_t pairsGrid = 0, pairsBrute = 0, mismatches = 0;
-    for (std::size_t i = 0; i < lat.x.size(); i += 7) {
-        std::vector<int> found;
-        lat.view.grid.forEachNear(lat.x.data(), lat.x[i], re, [&](int j, const Vec<D>&, double) { found.push_back(j); });
-        std::sort(found.begin(), found.end());
-        std::vector<int> brute;
-        for (std::size_t j = 0; j < lat.x.size(); ++j)
-            if (norm(lat.x[j] - lat.x[i]) < re) brute.push_back(int(j));
-        pairsGrid += found.size(), pairsBrute += brute.size();
-        mismatches += found != brute;
+    // Query points: every 7th particle, and points beyond the grid's corners (clamped into its edge cells).
+    std::vector<Vec<D>> queries;
+    for (std::size_t i = 0; i < lat.x.size(); i += 7) queries.push_back(lat.x[i]);
+    Vec<D> lo = lat.x[0], hi = lat.x[0];
+    for (const Vec<D>& x : lat.x)
+        for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+    Vec<D> diagonal;
+    for (int k = 0; k < D; ++k) diagonal[k] = l0;
+    queries.push_back(lo - 0.5 * diagonal), queries.push_back(hi + 0.5 * diagonal);
+    // Cells of the radius' size and smaller ones, searched with radii below, at and above the cell size.
+    for (const double cell : {re, re / 2, re / 3, 0.7 * l0}) {
+        CellGrid<D> grid(lo - diagonal, hi + diagonal, cell);
+        grid.build(lat.x);
+        for (const double radius : {2.1 * l0, re, 4.3 * l0}) {
+            std::size_t pairsGrid = 0, pairsBrute = 0, mismatches = 0;
+            for (const Vec<D>& q : queries) {
+                std::vector<int> found;
+                grid.view().forEachNear(lat.x.data(), q, radius, [&](int j, const Vec<D>&, double) { found.push_back(j); });
+                std::sort(found.begin(), found.end());
+                std::vector<int> brute;
+                for (std::size_t j = 0; j < lat.x.size(); ++j)
+                    if (norm(lat.x[j] - q) < radius) brute.push_back(int(j));
+                pairsGrid += found.size(), pairsBrute += brute.size();
+                mismatches += found != brute;
+            }
+            INFO("cell " << cell / l0 << " l0, radius " << radius / l0 << " l0");
+            CHECK(pairsBrute > 0);
+            CHECK(pairsGrid == pairsBrute);
+            CHECK(mismatches == 0);
+        }
     }
-    CHECK(pairsBrute > 0);
-    CHECK(pairsGrid == pairsBrute);
-    CHECK(mismatches == 0);
 }
 
 TEMPLATE_TEST_CASE_SIG("vorticity (curl by the gradient model of Eq. 5) of a rigid rotation is twice its rate", "[unit][operators]",
