@@ -929,6 +929,7 @@ void SemiImplicitSolver<D>::run() {
     auto nextWriteAfter = [&](double t) { return (std::floor(t / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval; };
     double nextWrite = nextWriteAfter(time_);
     double lastWritten = time_;
+    const double startTime = time_;  // a restart's ETA counts from where it started
     for (const FunctionObject& f : ctl.functions) functions_.emplace_back(f, s_, time_, restart_.function(f.name));
     {
         std::vector<std::string> names;
@@ -982,7 +983,7 @@ void SemiImplicitSolver<D>::run() {
             if (seconds(lastLog, now) >= ctl.logInterval) {
                 const double rate = double(steps_ - lastLogSteps) / seconds(lastLog, now);
                 const double elapsed = seconds(wall0, now);
-                const double eta = time_ > 0 ? elapsed * (ctl.endTime - time_) / std::max(1e-30, time_) : 0;
+                const double eta = time_ > startTime ? elapsed * (ctl.endTime - time_) / (time_ - startTime) : 0;
                 char buf[256];
                 std::snprintf(buf, sizeof buf, "t = %-10.5g dt = %-9.3g PPE %4d it, residual %8.2e   %6.1f steps/s   ETA %s",
                               time_, dt, lastPpe_.iterations, lastPpe_.residual, rate, formatDuration(eta).c_str());
