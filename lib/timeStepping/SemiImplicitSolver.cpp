@@ -929,7 +929,8 @@ void SemiImplicitSolver<D>::run() {
     auto nextWriteAfter = [&](double t) { return (std::floor(t / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval; };
     double nextWrite = nextWriteAfter(time_);
     double lastWritten = time_;
-    const double startTime = time_;  // a restart's ETA counts from where it started
+    const double startTime = time_;  // a restart's ETA and rate count from where it started
+    const long startSteps = steps_;
     for (const FunctionObject& f : ctl.functions) functions_.emplace_back(f, s_, time_, restart_.function(f.name));
     {
         std::vector<std::string> names;
@@ -1015,13 +1016,17 @@ void SemiImplicitSolver<D>::run() {
 
     // Summary, also written to postProcessing/solverPerformance.csv.
     const double wall = timers_.total;
-    const double rate = wall > 0 ? double(ps_.size()) * double(steps_) / wall : 0;
+    // Steps of this run (a restart continues the step count of the run before it): they pair with its wall time.
+    const long runSteps = steps_ - startSteps;
+    const double rate = wall > 0 ? double(ps_.size()) * double(runSteps) / wall : 0;
     auto share = [&](double x) { return wall > 0 ? x / wall : 0.0; };
+    const std::string stepsText = runSteps == steps_ ? std::to_string(steps_) + " steps"
+                                                     : std::to_string(steps_) + " steps (" + std::to_string(runSteps) + " in this run)";
     char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "\nEnd: %zu particles (%zu fluid), %ld steps, wall time %.2f s, %.3g particle-steps/s\n"
+                  "\nEnd: %zu particles (%zu fluid), %s, wall time %.2f s, %.3g particle-steps/s\n"
                   "  share of time: neighbour search %.1f%%, forces %.1f%%, PPE assembly %.1f%%, PPE solve %.1f%%, output %.1f%%",
-                  ps_.size(), ps_.count(fluidKind), steps_, wall, rate, 100 * share(timers_.neighbourSearch),
+                  ps_.size(), ps_.count(fluidKind), stepsText.c_str(), wall, rate, 100 * share(timers_.neighbourSearch),
                   100 * share(timers_.forces), 100 * share(timers_.ppeAssembly), 100 * share(timers_.ppeSolve),
                   100 * share(timers_.output));
     log::info(buf);
@@ -1030,7 +1035,7 @@ void SemiImplicitSolver<D>::run() {
     fs::create_directories(pp);
     std::ofstream csv(pp / "solverPerformance.csv");
     csv << "particles,fluid_particles,steps,wall_time_s,particle_steps_per_s,neighbour_search,forces,ppe_assembly,ppe_solve,output\n";
-    csv << ps_.size() << ',' << ps_.count(fluidKind) << ',' << steps_ << ',' << wall << ',' << rate << ','
+    csv << ps_.size() << ',' << ps_.count(fluidKind) << ',' << runSteps << ',' << wall << ',' << rate << ','
         << share(timers_.neighbourSearch) << ',' << share(timers_.forces) << ',' << share(timers_.ppeAssembly) << ','
         << share(timers_.ppeSolve) << ',' << share(timers_.output) << '\n';
 }
