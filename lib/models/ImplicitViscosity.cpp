@@ -22,26 +22,25 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     const int rows = int(particle_.size());
 
     // The pairs of every row, found once for the D components (only their image signs differ) and in parallel:
-    // thread t takes the rows [rows t / T, rows (t + 1) / T) and keeps their pairs in visiting order, so that the
+    // thread t takes the rows [firstRow_[t], firstRow_[t + 1]) and keeps their pairs in visiting order, so that the
     // matrices below are summed in the same order whatever the thread count.
     int threads = 1;
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
     pairs_.resize(threads);
+    for (std::vector<Pair>& list : pairs_) list.clear();  // a smaller team leaves the last lists empty
     pairCount_.assign(rows, 0);
-    int used = 1;
+    firstRow_.assign(threads + 1, rows);
 #pragma omp parallel
     {
         int t = 0, T = 1;
 #ifdef _OPENMP
         t = omp_get_thread_num(), T = omp_get_num_threads();
 #endif
-#pragma omp single
-        used = T;
-        std::vector<Pair>& out = pairs_[t];
-        out.clear();
         const int begin = int(std::int64_t(rows) * t / T), end = int(std::int64_t(rows) * (t + 1) / T);
+        firstRow_[t] = begin;
+        std::vector<Pair>& out = pairs_[t];
         for (int r = begin; r < end; ++r) {
             const int i = particle_[r];
             const std::size_t before = out.size();
@@ -55,6 +54,8 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
             pairCount_[r] = int(out.size() - before);
         }
     }
+    std::size_t pairs = 0;
+    for (const std::vector<Pair>& list : pairs_) pairs += list.size();
 
     SolveResult worst;  // the largest residual of the D solves, their iterations summed
     std::vector<std::pair<int, double>> offDiagonal;
@@ -62,14 +63,12 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     for (int k = 0; k < D; ++k) {
         // Rows of component k: the image signs differ between components (free-slip walls), so each has its matrix.
         entries.clear();
-        entries.reserve(std::size_t(rows) * 24);
+        entries.reserve(pairs + std::size_t(rows));
         b_.resize(rows), x_.resize(rows);
-        int r = 0;
-        for (int t = 0; t < used; ++t) {
+        for (int t = 0; t < threads; ++t) {
             std::size_t q = 0;
             const std::vector<Pair>& list = pairs_[t];
-            const int end = int(std::int64_t(rows) * (t + 1) / used);
-            for (; r < end; ++r) {
+            for (int r = firstRow_[t]; r < firstRow_[t + 1]; ++r) {
                 const int i = particle_[r];
                 double diag = p.rho[i] / dt;
                 offDiagonal.clear();

@@ -32,7 +32,7 @@ private:
         signed char sign[D];
     };
     SymmetricSolver solver_;
-    std::vector<int> row_, particle_, pairCount_;
+    std::vector<int> row_, particle_, pairCount_, firstRow_;  // firstRow_: each thread's rows, below
     std::vector<std::vector<Pair>> pairs_;  // per thread, in row order
     Eigen::SparseMatrix<double> A_;
     Eigen::VectorXd b_, x_;

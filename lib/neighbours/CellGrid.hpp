@@ -25,11 +25,11 @@ struct CellGridView {
         return l;
     }
 
-    // Calls f(j, x_j - x, |x_j - x|) for every particle j with |x_j - x| < radius (any radius; the cells are
-    // usually a fraction of the largest kernel radius), including the particle at x itself if there is one:
-    // callers skip j == i. Why rows: cells are numbered x-fastest, so the cells of one (y, z) row that the sphere
-    // crosses hold one contiguous run of `sorted`; the rows and cells the sphere misses are skipped. With cells of
-    // the radius' size it visits the particles of the 3^D cells around x in the same order as a cell-by-cell loop.
+    // Calls f(j, x_j - x, |x_j - x|) for every particle j with |x_j - x| < radius (any radius), including the
+    // particle at x itself if there is one: callers skip j == i. Why rows: cells are numbered x-fastest, so the
+    // cells of one (y, z) row that the sphere crosses hold one contiguous run of `sorted`; the rows and cells the
+    // sphere misses are skipped. With cells of the radius' size it visits the particles of the 3^D cells around x
+    // in the same order as a cell-by-cell loop.
     template <class F>
     MMPS_HD void forEachNear(const Vec<D>* position, const Vec<D>& x, double radius, F&& f) const {
         const double r2max = radius * radius;
