@@ -15,14 +15,18 @@ add_test(NAME hydrostaticTank3D COMMAND ${run} hydrostaticTank3D 0.01 system/con
 # see README "Known limitations").
 add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<=0.20")
 # Square droplet 2D at l0 = 0.025 (R/l0 = 9, to t = 1): Laplace jump within 4 % and circularity >= 0.98.
-# Measured: -2.1 % and 0.989 here, -2.1 % and 0.989 at the template's l0 = 0.02 (the issue's targets there are
-# 3 % and 0.98). The 4 % leaves room for the thread-order noise of the curvature sums at this coarser spacing.
+# Measured (both phases compressible, mixed form of Eq. 11): -1.2 % and 0.993 here, -1.6 % and 0.993 at the
+# template's l0 = 0.02 (the issue's targets there are 3 % and 0.98). The 4 % leaves room for the thread-order
+# noise of the curvature sums at this coarser spacing.
 add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
          "pressure_jump.rel_error<=0.04" "circularity>=0.98")
-# Square droplet 3D at l0 = 0.05 (R/l0 = 5, to t = 1, about 5 minutes): Laplace jump 2 sigma/R within 5 %, the
-# issue's target (measured +3.8 % here). Coarser than the template's 0.04 to keep ctest short; at R/l0 = 5 the
-# curvature of a lattice sphere is -1.5 % off (unit test), which this limit covers.
-add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.05 -- "pressure_jump.rel_error<=0.05")
+# Square droplet 3D at the template's l0 = 0.04 (R/l0 = 6.2), to t = 0.5 (630 steps, about 6 minutes on 2
+# cores): Laplace jump 2 sigma/R within 5 %, the issue's target. The cube has collapsed by then and the jump has
+# settled: measured on one thread -1.3 to -3.0 % over t = 0.15-0.9, -3.0 % at 0.5 and +0.6 % at 1. A coarser
+# l0 = 0.05 (R/l0 = 5) is cheaper but leaves no more than 8 particles farther than 4 l0 from the interface, and
+# none at t = 1 once the droplet has moved by a fraction of l0.
+add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.04 system/controlDict:endTime=0.5 --
+         "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
 # The template: both phases compressible (densityVariation 5e-4) from the hydrostatic rest state, acoustic damping 1,
 # mixed form of Eq. (11), particles 1e-3 l0 off the lattice. Measured here (193 s on one thread): y_c(3) +1.7 %,
@@ -61,6 +65,8 @@ add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDi
          "volume_change_heavy<=0.01" "volume_change_light<=0.05" "bubble_volume_change>=-0.10"
          "bubble_volume_change<=0.10")
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D PROPERTIES LABELS validation TIMEOUT 900)
+# The 3D droplet takes 6 minutes on a quiet 2-core machine and 12 with another run beside it.
+set_tests_properties(squareDroplet3D PROPERTIES TIMEOUT 1500)
 
 # Stiff settings (label "stability"; ./Alltest runs them, ./Alltest --stability only them): each run
 # must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's

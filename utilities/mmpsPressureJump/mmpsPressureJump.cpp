@@ -33,6 +33,13 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
         const std::vector<PressureJump> jumps = pressureJumps<D>(ps, bubbles, phys, s.phase, l0, band);
         rows << pressureJumpCsvRows(t, jumps);
         for (const PressureJump& j : jumps) {
+            if (j.inside == 0) {
+                // A fragment, or a droplet too coarse (R/l0 below about band + 1): say so instead of printing NaN.
+                std::printf("  t = %-10s bubble %d: R = %.5g (%.3g l0), no particle farther than %g l0 from the interface: "
+                            "no inside pressure (a smaller -band measures it)\n",
+                            name.c_str(), j.bubble, j.radius, j.radius / l0, band);
+                continue;
+            }
             std::printf("  t = %-10s bubble %d: R = %.5g, jump %.6g against Laplace %.6g (%+.2f %%)\n", name.c_str(), j.bubble,
                         j.radius, j.jump, j.theory, j.theory != 0 ? 100 * (j.jump / j.theory - 1) : 0.0);
         }
