@@ -20,7 +20,7 @@ add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<
 # noise of the curvature sums at this coarser spacing.
 add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
          "pressure_jump.rel_error<=0.04" "circularity>=0.98")
-# Square droplet 3D at the template's l0 = 0.04 (R/l0 = 6.2), to t = 0.5 (630 steps, 569 s on a quiet 2
+# Square droplet 3D at the template's l0 = 0.04 (R/l0 = 6.2), to t = 0.5 (630 steps, 569 s on 2 quiet
 # cores): Laplace jump 2 sigma/R within 5 %, the issue's target. The cube has collapsed by then and the jump has
 # settled: measured on one thread -1.3 to -3.0 % over t = 0.15-0.9, -3.0 % at 0.5 and +0.6 % at 1. A coarser
 # l0 = 0.05 (R/l0 = 5) is cheaper but leaves no more than 8 particles farther than 4 l0 from the interface, and
