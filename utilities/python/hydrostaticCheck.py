@@ -11,7 +11,10 @@ MPS pressure is noisy and a still tank is where that noise, spurious currents an
  - pressure_profile_rms_rel: rms(p - rho g (y_top - y)) / (rho g H) over the fluid at the last time, y_top being
    the highest fluid y at t0.
 Rows go to postProcessing/validation.csv with the solver's wall time; the last profile to
-postProcessing/pressureProfile.csv (y,p,p_theory).
+postProcessing/pressureProfile.csv (y,p,p_theory); the motion at every written time to postProcessing/tankMotion.csv
+(t, largest and rms fluid speed over sqrt(gH), kinetic energy per unit mass, change of the fluid's mean height), and
+with -plot a second PNG (<plot>_motion.png) of the speeds against t on a log scale: a still tank stays flat, a
+growing one shows the rate at which particle motion is amplified (README, "Status").
 
 Usage: hydrostaticCheck.py -case DIR -rho 1000 -g 9.81 -H 0.5 [-plot out.png] [-window 0.2]
 """
@@ -43,6 +46,7 @@ def main():
 
     last = None
     p_bottom, max_speed, max_disp, left = [], 0.0, 0.0, False
+    motion = []  # t, max speed, rms speed, kinetic energy / mass, mean height change
     for t, name in times:
         d, src = mp.read_time(a.case, name), os.path.join(a.case, name, "particles.vtu")
         mp.require(d, "id", "kind", "velocity", "pressure", where=f"{src}: ")
@@ -59,6 +63,7 @@ def main():
             tol = 1e-9 * max(1.0, float(np.abs(solid).max()))
             order0 = np.argsort(ids[fl])
             ids0, pos0 = ids[fl][order0], x[fl][order0]
+            y_mean0 = float(x[fl, 1].mean())
             print(f"{dim}D, l0 = {l0:.6g}, fluid top y = {y_top:.6g}, averaging t >= {t_window:.6g}")
         # bottom wall layer under the middle half of the fluid
         wall = d["kind"] == mp.KIND_WALL
@@ -76,7 +81,10 @@ def main():
         xf, idf = x[fl], ids[fl]
         if len(xf):
             # np.max, not max(): a NaN from a broken run must propagate into the result and fail its check
-            max_speed = float(np.max([max_speed, np.linalg.norm(d["velocity"][fl], axis=1).max()]))
+            speed = np.linalg.norm(d["velocity"][fl], axis=1)
+            max_speed = float(np.max([max_speed, speed.max()]))
+            motion.append((t, speed.max(), float(np.sqrt(np.mean(speed ** 2))), 0.5 * float(np.mean(speed ** 2)),
+                           float(xf[:, 1].mean()) - y_mean0))
             k = np.minimum(np.searchsorted(ids0, idf), len(ids0) - 1)
             if np.any(ids0[k] != idf):
                 raise mp.PostError(f"{src}: fluid particle ids not present at the first time")
@@ -91,6 +99,10 @@ def main():
     mp.write_csv(os.path.join(a.case, "postProcessing", "pressureProfile.csv"), ("y", "p", "p_theory"),
                  zip(y[order], pr[order], p_theory[order]))
     rms = float(np.sqrt(np.mean((pr - p_theory) ** 2)) / rho_g_H)
+    sqrt_gH = math.sqrt(a.g * a.H)
+    mp.write_csv(os.path.join(a.case, "postProcessing", "tankMotion.csv"),
+                 ("t", "max_speed_over_sqrt_gH", "rms_speed_over_sqrt_gH", "kinetic_energy_per_mass", "mean_height_change"),
+                 [(t, vmax / sqrt_gH, vrms / sqrt_gH, ke, dy) for t, vmax, vrms, ke, dy in motion])
 
     pb = float(np.mean(p_bottom))
     rows = [("bottom_pressure", pb, rho_g_H, mp.rel_error(pb, rho_g_H)),
@@ -116,6 +128,21 @@ def main():
         fig.tight_layout()
         fig.savefig(a.plot, dpi=120)
         print(f"written {a.plot}")
+        plt.close(fig)
+        m = np.array([r for r in motion if r[0] > t0]).reshape(-1, 5)
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        ax.semilogy(m[:, 0], m[:, 1] / sqrt_gH, "o-", ms=3, label="largest fluid speed")
+        ax.semilogy(m[:, 0], m[:, 2] / sqrt_gH, "s-", ms=3, label="rms fluid speed")
+        ax.axhline(0.01, color="k", ls="--", lw=1, label="target 0.01")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(r"speed / $\sqrt{gH}$")
+        ax.set_title("Particle motion in the tank at rest")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend()
+        fig.tight_layout()
+        out = os.path.splitext(a.plot)[0] + "_motion.png"
+        fig.savefig(out, dpi=120)
+        print(f"written {out}")
 
 
 if __name__ == "__main__":
