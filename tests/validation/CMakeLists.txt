@@ -57,14 +57,22 @@ add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.0625 system/control
          "sphericity_L1<=0.02" "bubbles_end>=1" "bubbles_end<=1" "volume_change<=0.03")
 # Bubble swarm 3D (27 bubbles, Bo = 12.5) at l0 = 0.9 mm (R/l0 = 1.7, 132800 particles) for 0.02 s (10 steps, 170 s
 # on one shared core): that it runs. Checked: the 27 bubbles are found at the start and are still 27 at the end, no
-# fluid particle is lost, the heavy phase keeps its volume within 1 % (measured +0.34 %), the light phase within 5 %
-# (measured -2.85 % of its particle volume; -17.8 % with the light phase alone compressible) and the bubbles'
-# contour volume within 10 % (measured +5.9 %).
+# fluid particle is lost, the heavy phase keeps its volume within 1 % (measured +0.35 %), the light phase within 5 %
+# (measured -2.44 % of its particle volume; -2.85 % with the template's earlier gamma = 0.01, -17.8 % with the
+# light phase alone compressible) and the bubbles' contour volume within 10 % (measured +6.3 %). The gamma of the
+# template shows later (README): at t = 0.1 s the light phase -2.0 % against -5.6 % with 0.01.
 add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDict:endTime=0.02 --
          "bubbles_start>=27" "bubbles_start<=27" "bubbles_end>=27" "bubbles_end<=27" "particles_lost<=0"
          "volume_change_heavy<=0.01" "volume_change_light<=0.05" "bubble_volume_change>=-0.10"
          "bubble_volume_change<=0.10")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D PROPERTIES LABELS validation TIMEOUT 900)
+# Bubble swarm 2D (36 bubbles, Bo = 12.5) at the template's l0 = 0.25 mm to t = 0.1 s: that the energy budget of
+# Eq. (27) is physical. Checked: R_ED between -50 % and 0 (measured -4.6 %, 50 s on 2 cores; with the template's earlier gamma = 0.01
+# the heavy fluid compacted and R_ED was -137 % at 0.09 s), the heavy phase within 1 % (measured +0.08 %), the
+# 36 bubbles found at the start, no fluid particle lost.
+add_test(NAME bubbleSwarm2D COMMAND ${run} bubbleSwarm2D 0.25e-3 system/controlDict:endTime=0.1 --
+         "dissipation_rate_end<=0" "dissipation_rate_end>=-50" "volume_change_heavy<=0.01" "bubbles_start>=36"
+         "bubbles_start<=36" "particles_lost<=0")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D PROPERTIES LABELS validation TIMEOUT 900)
 # The 3D droplet takes 569 s on a quiet 2-core machine, more with another run beside it.
 set_tests_properties(squareDroplet3D PROPERTIES TIMEOUT 1500)
 
@@ -84,7 +92,7 @@ set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 stabili
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
 # Restart and interruption on the rising bubble (l0 = 0.04, to t = 0.4): a restart at a write time and one after
 # SIGTERM reproduce the uninterrupted run bit for bit; stopAt: writeNow and an endTime edit during the run take
