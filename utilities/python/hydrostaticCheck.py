@@ -83,8 +83,8 @@ def main():
             # np.max, not max(): a NaN from a broken run must propagate into the result and fail its check
             speed = np.linalg.norm(d["velocity"][fl], axis=1)
             max_speed = float(np.max([max_speed, speed.max()]))
-            motion.append((t, speed.max(), float(np.sqrt(np.mean(speed ** 2))), 0.5 * float(np.mean(speed ** 2)),
-                           float(xf[:, 1].mean()) - y_mean0))
+            mean_square = float(np.mean(speed ** 2))
+            motion.append((t, speed.max(), math.sqrt(mean_square), 0.5 * mean_square, float(xf[:, 1].mean()) - y_mean0))
             k = np.minimum(np.searchsorted(ids0, idf), len(ids0) - 1)
             if np.any(ids0[k] != idf):
                 raise mp.PostError(f"{src}: fluid particle ids not present at the first time")
