@@ -151,7 +151,8 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.viscosityScheme = visc.getChoice("scheme", s.viscosityScheme, {"explicit", "implicit"});
 
     const DictEntry st = d.optionalMap("surfaceTension");
-    st.allowKeys({"smoothingRadius", "fitRadius"});
+    st.allowKeys({"model", "smoothingRadius", "fitRadius"});
+    s.surfaceTensionModel = st.getChoice("model", s.surfaceTensionModel, {"csf", "pressureJump"});
     s.surfaceSmoothingRadius = positiveOr(st, "smoothingRadius", s.surfaceSmoothingRadius);
     s.surfaceFitRadius = positiveOr(st, "fitRadius", s.surfaceFitRadius);
     for (const char* k : {"smoothingRadius", "fitRadius"}) {

@@ -69,7 +69,10 @@ struct SchemeSettings {
     // Multi-density model, Eq. (3): run only where several phases are present.
     bool densitySmoothing = true;
     double densitySelfWeight = 1.0;  // W_self / n0
-    // Surface tension, section 2.5: radius r_s / l0 of the Gaussian colour smoothing, Eq. (16).
+    // Surface tension, section 2.5. csf: the body force of Eq. (14); pressureJump: the same curvature's Laplace jump
+    // carried by the pressure of Eqs. (12)-(13) (not the paper's form; LaplaceJump in SurfaceTension.hpp).
+    std::string surfaceTensionModel = "csf";
+    // Radius r_s / l0 of the Gaussian colour smoothing, Eq. (16).
     double surfaceSmoothingRadius = 3.1;
     double surfaceFitRadius = 3.1;  // r / l0 of the least-squares Taylor fit of Eq. (17)
     // The viscous term of Eq. (4): explicit (the paper; dt <= maxDiffusion l0^2 / nu) or implicit (backward Euler,

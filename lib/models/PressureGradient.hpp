@@ -3,6 +3,7 @@
 #include "operators/Kernel.hpp"
 #include "operators/ParticleView.hpp"
 #include "particles/ParticleSet.hpp"
+#include "models/SurfaceTension.hpp"
 
 namespace mmps {
 
@@ -26,6 +27,7 @@ MMPS_HD double minimumNeighbourPressure(int i, const ParticleView<D>& p, double 
 struct PressureGradientScheme {
     bool stabilisingTerm = true;   // the (P_i - P'_min)/rho_i term of Eq. (12)
     bool correctiveMatrix = false; // Khayyer & Gotoh (2011); not in the paper, see below
+    LaplaceJump jump;              // surfaceTension.model: pressureJump (SurfaceTension.hpp); inactive by default
 };
 
 // Solves M x = b for a symmetric D x D matrix M (D = 2 or 3) by Cramer's rule. Returns false where M is too
@@ -72,7 +74,7 @@ MMPS_HD Vec<D> pressureAcceleration(int i, const ParticleView<D>& p, const MpsCo
     p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
         if (j == i || !carriesPressure(p.kind[j]) || r <= 0) return;
         const double w = kernelWeight(r, re) / (r * r);
-        g += d * ((2.0 * (p.pressure[j] - pi) / (rhoi + p.rho[j]) + (pi - pmin) / rhoi) * w);
+        g += d * ((2.0 * (p.pressure[j] - pi + scheme.jump.across(i, j, p)) / (rhoi + p.rho[j]) + (pi - pmin) / rhoi) * w);
         if (scheme.correctiveMatrix)
             for (int k = 0; k < D; ++k)
                 for (int l = 0; l < D; ++l) m[k][l] += w * d[k] * d[l];
@@ -91,6 +93,20 @@ MMPS_HD Vec<D> pressureAcceleration(int i, const ParticleView<D>& p, const MpsCo
 template <int D>
 MMPS_HD double ppeCoefficient(double r, double rhoi, double rhoj, const MpsConstants& c) {
     return (2.0 * D / (c.n0L * c.lambdaL)) * (2.0 / (rhoi + rhoj)) * kernelWeight(r, c.reL);
+}
+
+// surfaceTension.model: pressureJump. The PPE row of i (Eq. 13) on P_i - P_j less the expected jump J_ij moves
+// sum_j a_ij J_ij to its source: the matrix is unchanged (symmetric) and the solution carries the jump.
+template <int D>
+MMPS_HD double laplaceJumpSource(int i, const ParticleView<D>& p, const MpsConstants& c, const LaplaceJump& jump) {
+    double s = 0;
+    if (!jump.kappa || p.kind[i] != fluidKind) return s;
+    p.grid.forEachNear(p.position, p.position[i], c.reL, [&](int j, const Vec<D>&, double r) {
+        if (j == i) return;
+        const double J = jump.across(i, j, p);
+        if (J != 0) s += ppeCoefficient<D>(r, p.rho[i], p.rho[j], c) * J;
+    });
+    return s;
 }
 
 } // namespace mmps

@@ -31,6 +31,23 @@ struct SurfaceTensionParameters {
     double minGradient = 0;     // |grad f| below this (times 1/l0) means "no interface here": kappa = 0
 };
 
+// surfaceTension.model: pressureJump (not the paper's form of Eq. 14; README "The method as implemented"). The
+// Laplace jump sigma kappa is carried by the pressure itself, as in the ghost-fluid method: Eq. (12) and the PPE
+// (Eq. 13) take P_j - P_i less the jump expected across each pair of particles of two phases, so a bubble at rest
+// with a uniform curvature has no force left over whatever the density ratio, and only the curvature's variation
+// along the interface drives flow. The expected P_i - P_j is sigma_ij (kappa_i - kappa_j)/2, the curvatures in each
+// particle's own orientation (positive where its phase is convex): antisymmetric in i and j, sigma kappa across a
+// circle. kappa == nullptr: no jump (the paper's body force, or no surface tension).
+struct LaplaceJump {
+    const double* kappa = nullptr;
+    SurfaceTensionTable table;
+    template <int D>
+    MMPS_HD double across(int i, int j, const ParticleView<D>& p) const {
+        if (!kappa || p.kind[i] != fluidKind || p.kind[j] != fluidKind || p.phase[i] == p.phase[j]) return 0.0;
+        return table.between(p.phase[i], p.phase[j]) * 0.5 * (kappa[i] - kappa[j]);
+    }
+};
+
 // Eq. (15): colour of neighbour j seen from particle i.
 MMPS_HD double colourSeenFrom(int phaseI, int phaseJ, double rhoI, double rhoJ) {
     return phaseI == phaseJ ? 0.0 : 2.0 * rhoI / (rhoI + rhoJ);

@@ -49,7 +49,9 @@ std::string ActiveModels::describe() const {
     };
     add(gravity, "gravity");
     add(densitySmoothing, "density smoothing (Eq. 3)");
-    add(surfaceTension, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
+    add(surfaceTension && !laplaceJump, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
+    add(laplaceJump, "surface tension (the Laplace jump of the CCSF curvature, Eqs. 16-19, carried by Eqs. 12-13: "
+                     "surfaceTension.model pressureJump, not the paper's Eq. 14)");
     add(viscosity && !implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
     add(viscosity && implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
@@ -150,6 +152,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         const double dtc = std::sqrt(rhoLight * l0 * l0 * l0 / (2.0 * M_PI * st.sigma));
         capillaryTimeStep_ = capillaryTimeStep_ > 0 ? std::min(capillaryTimeStep_, dtc) : dtc;
     }
+    models_.laplaceJump = models_.surfaceTension && s_.schemes.surfaceTensionModel == "pressureJump";
     if (models_.surfaceTension) {
         surfaceParameters_.rs = s_.schemes.surfaceSmoothingRadius * l0;
         surfaceParameters_.rFit = s_.schemes.surfaceFitRadius * l0;
@@ -199,6 +202,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.c = c_, d.walls = walls_, d.gravity = gravity_;
     d.viscosity = models_.viscosity, d.implicitViscosity = models_.implicitViscosity;
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
+    d.laplaceJump = models_.laplaceJump;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
     d.pressureGradient = models_.pressureGradient, d.collision = models_.collision;
     d.particleShifting = models_.particleShifting, d.shifting = shifting_;
@@ -320,6 +324,13 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
 // to P/(gamma rho C_s^2), 100 times its equation of state (a bubble under 0.2 m of water: -15 % in 0.1 s).
 // Returns the factor of P^n: 1 - gamma for "mixed", 0 for "paper".
 template <int D>
+PressureGradientScheme SemiImplicitSolver<D>::gradientScheme() const {
+    PressureGradientScheme pg = models_.pressureGradient;
+    if (models_.laplaceJump) pg.jump.kappa = curvature_.kappa.data(), pg.jump.table = surfaceTension_;
+    return pg;
+}
+
+template <int D>
 double SemiImplicitSolver<D>::compressibleMemory() const {
     return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gamma : 0.0;
 }
@@ -335,12 +346,13 @@ double SemiImplicitSolver<D>::compressibleMemory() const {
 // diag (1 - memory) P^rest; relaxPressure() then recovers P^{n+1} = (Q + beta P^n)/(1 + beta). At rest Q = P.
 template <int D>
 void SemiImplicitSolver<D>::assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory,
-                                                     bool damping) {
+                                                     bool damping, bool laplaceJump) {
     const int n = int(ps_.size());
     n_.resize(n), neighbourCount_.resize(n), surface_.assign(n, 0), inSystem_.assign(n, 0), source_.assign(n, 0.0);
     const MpsConstants c = c_;
     const bool detect = models_.freeSurface;
     const FreeSurfaceCriterion fs = surfaceCriterion_;
+    const LaplaceJump jump = laplaceJump ? gradientScheme().jump : LaplaceJump{};
     cpu::forEachParticle(n, [&](int i) {
         n_[i] = mmps::numberDensity(i, v, c.reG, &neighbourCount_[i]);
         if (!carriesPressure(v.kind[i])) return;
@@ -349,7 +361,8 @@ void SemiImplicitSolver<D>::assemblePressureEquation(const ParticleView<D>& v, d
         inSystem_[i] = 1;
         const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
         // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
-        source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt);
+        source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt) +
+                     laplaceJumpSource(i, v, c, jump);
     });
     const double* diagonal = nullptr;
     if (models_.compressible) {
@@ -414,12 +427,12 @@ void SemiImplicitSolver<D>::computeRestPressure() {
         const double* curvature = curvature_.kappa.data();
         const char* transition = curvature_.transition.data();
         const double* phaseRho = phaseRho_.data();
-        const bool surfaceTension = models_.surfaceTension;
+        const bool surfaceForce = models_.surfaceTension && !models_.laplaceJump;  // else the jump of Eq. (12) holds it
         const Vec<D> g = gravity_;
         cpu::forEachParticle(n, [&](int i) {
             if (v.kind[i] != fluidKind) return;
             Vec<D> a = g;
-            if (surfaceTension && transition[i])
+            if (surfaceForce && transition[i])
                 a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], surfaceTension_, surfaceParameters_);
             body[i] = a;
         });
@@ -441,7 +454,7 @@ void SemiImplicitSolver<D>::computeRestPressure() {
     for (; pass <= maxPasses; ++pass) {
         const ParticleView<D> v = view(zero);
         const MpsConstants c = c_;
-        const PressureGradientScheme pg = models_.pressureGradient;
+        const PressureGradientScheme pg = gradientScheme();
         cpu::forEachParticle(n, [&](int i) {
             uStar_[i] = v.kind[i] == fluidKind ? (body[i] + pressureAcceleration(i, v, c, pg)) * tau : Vec<D>::zero();
         });
@@ -459,7 +472,7 @@ void SemiImplicitSolver<D>::computeRestPressure() {
         previous = r;
         best = ps_.pressure;
         if (pass == maxPasses) break;
-        assemblePressureEquation(view(uStar_), tau, 0.0, 0.0, false);
+        assemblePressureEquation(view(uStar_), tau, 0.0, 0.0, false, false);  // dP: the jump is in P already
         dp.assign(std::size_t(n), 0.0);
         const PpeResult res = ppe_.solve(dp);
         iterations += res.iterations;
@@ -584,11 +597,12 @@ void SemiImplicitSolver<D>::advance(double dt) {
         const double* phaseRho = phaseRho_.data();
         const SurfaceTensionTable& table = surfaceTension_;
         const SurfaceTensionParameters sp = surfaceParameters_;
+        const bool surfaceForce = surfaceTension && !models_.laplaceJump;
         cpu::forEachParticle(n, [&](int i) {
             if (v.kind[i] != fluidKind) { uStar_[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
-            if (surfaceTension && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
+            if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
             if (implicit) explicitAcceleration_[i] = a;
             else uStar_[i] = v.velocity[i] + a * dt;
         });
@@ -606,7 +620,8 @@ void SemiImplicitSolver<D>::advance(double dt) {
 
     {
         ScopedTimer t(timers_.ppeAssembly);
-        assemblePressureEquation(view(uStar_), dt, s_.schemes.gamma, compressibleMemory(), models_.acousticDamping);
+        assemblePressureEquation(view(uStar_), dt, s_.schemes.gamma, compressibleMemory(), models_.acousticDamping,
+                                 models_.laplaceJump);
     }
     {
         ScopedTimer t(timers_.ppeSolve);
@@ -621,7 +636,7 @@ void SemiImplicitSolver<D>::advance(double dt) {
         {
             const ParticleView<D> v = view(uStar_);
             const MpsConstants c = c_;
-            const PressureGradientScheme pg = models_.pressureGradient;
+            const PressureGradientScheme pg = gradientScheme();
             cpu::forEachParticle(n, [&](int i) {
                 uNew_[i] = v.kind[i] == fluidKind ? uStar_[i] + pressureAcceleration(i, v, c, pg) * dt : Vec<D>::zero();
             });

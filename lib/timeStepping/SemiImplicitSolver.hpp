@@ -35,6 +35,7 @@ struct ActiveModels {
     bool particleShifting = false; // mpsSchemes particleShifting.enabled (not in the paper)
     bool densitySmoothing = false; // several phases present and densitySmoothing.enabled
     bool surfaceTension = false;   // sigma > 0 between two phases that are present
+    bool laplaceJump = false;      // surfaceTension.model: pressureJump (the jump in Eqs. 12-13 replaces Eq. 14)
     bool compressible = false;     // a compressible phase is present (Eq. 11)
     bool compressiblePaper = false; // compressibility.term: paper
     bool restPressure = false;      // compressibility.restState: equilibrium
@@ -79,7 +80,9 @@ public:
 private:
     ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
     double compressibleMemory() const;
-    void assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory, bool damping);
+    void assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory, bool damping,
+                                  bool laplaceJump);
+    PressureGradientScheme gradientScheme() const;  // models_.pressureGradient with this step's Laplace jump
     void relaxPressure(double dt);
     void computeRestPressure();
     void updateMaterial();

@@ -3,6 +3,7 @@
 #include "Lattice.hpp"
 #include "backends/CpuLauncher.hpp"
 #include "models/DensitySmoothing.hpp"
+#include "models/PressureGradient.hpp"
 #include "models/SurfaceTension.hpp"
 #include "operators/Kernel.hpp"
 
@@ -145,4 +146,53 @@ TEST_CASE("density smoothing Eq. (3) keeps bulk densities and blends only at the
             if (s.lat.phase[i] == 1 && y > 8 * l0) CHECK(rho > 1.0);  // the light side next to the interface is heavier
         }
     }
+}
+
+// surfaceTension.model: pressureJump (LaplaceJump, PressureGradient.hpp). A drop at rest whose pressure carries the
+// Laplace jump sigma kappa, kappa uniform, feels no force from Eq. (12) at any density ratio, and that pressure
+// solves the jump's PPE rows (Eq. 13 with the jump moved to the source); the CSF-balancing pressure jump alone, seen
+// by the paper's Eq. (12), pushes the interface particles.
+TEST_CASE("Laplace jump: a drop at rest with its jump in the pressure feels no force, at any density ratio",
+          "[unit][surfaceTension]") {
+    const double R = 10 * l0, sigma = 2.0, kappa = 1.0 / R;
+    const int m = 34;
+    Vec<2> centre;
+    centre[0] = centre[1] = 0.5 * (m - 1) * l0 + 0.3 * l0;
+    Lattice<2> lat(m, l0, 3.1 * l0, 0.0);
+    std::vector<double> curvature(lat.x.size());
+    for (std::size_t i = 0; i < lat.x.size(); ++i) {
+        const bool drop = norm(lat.x[i] - centre) < R;
+        lat.phase[i] = drop ? 1 : 0;
+        lat.rho[i] = drop ? 10.0 : 1000.0;  // density ratio 100
+        lat.p[i] = 5.0 + (drop ? sigma * kappa : 0.0);
+        curvature[i] = drop ? kappa : -kappa;  // each particle's own orientation: the drop is convex
+    }
+    lat.refresh();
+    MpsConstants c;
+    const LatticeConstants kc = latticeConstants(2, l0, 3.1 * l0);
+    c.l0 = l0, c.reG = c.reL = 3.1 * l0, c.n0G = c.n0L = kc.n0, c.lambdaL = kc.lambda;
+    PressureGradientScheme withJump, paper;
+    withJump.jump.kappa = curvature.data();
+    withJump.jump.table.phases = 2;
+    withJump.jump.table.sigma[1] = withJump.jump.table.sigma[2] = sigma;
+
+    const double scale = sigma * kappa / (0.5 * (10.0 + 1000.0) * l0);  // the jump's acceleration across a pair
+    double worstJump = 0, worstPaper = 0, worstRow = 0;
+    for (int i = 0; i < lat.view.n; ++i) {
+        worstJump = std::max(worstJump, norm(pressureAcceleration(i, lat.view, c, withJump)) / scale);
+        worstPaper = std::max(worstPaper, norm(pressureAcceleration(i, lat.view, c, paper)) / scale);
+        double row = 0;  // sum_j a_ij (P_i - P_j): the row of Eq. (13) on this pressure
+        lat.view.grid.forEachNear(lat.view.position, lat.x[i], c.reL, [&](int j, const Vec<2>&, double r) {
+            if (j != i) row += ppeCoefficient<2>(r, lat.rho[i], lat.rho[j], c) * (lat.p[i] - lat.p[j]);
+        });
+        const double source = laplaceJumpSource(i, lat.view, c, withJump.jump);
+        worstRow = std::max(worstRow, std::abs(row - source) / (std::abs(source) + 1e-300 + std::abs(row)));
+        lat.view.grid.forEachNear(lat.view.position, lat.x[i], c.reL, [&](int j, const Vec<2>&, double) {
+            CHECK(withJump.jump.across(i, j, lat.view) == -withJump.jump.across(j, i, lat.view));
+        });
+    }
+    INFO("largest |a| / (sigma kappa / (rho_light l0)): with the jump " << worstJump << ", paper's Eq. (12) " << worstPaper);
+    CHECK(worstJump < 1e-12);
+    CHECK(worstPaper > 0.1);
+    CHECK(worstRow < 1e-12);
 }

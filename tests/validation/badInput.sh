@@ -63,6 +63,7 @@ expect mmpsSolver missingFile system/mpsSolution - 'pressure: {solver: LU}\n' "e
 expect mmpsSolver soundSpeedUnknownPhase system/mpsSchemes compressibility '{soundSpeed: {air: 340}}' "unknown phase 'air'"
 expect mmpsSolver soundSpeedNotCompressible system/mpsSchemes compressibility '{soundSpeed: {water: 1500}}' "is not compressible"
 expect mmpsSolver smoothingRadiusRange system/mpsSchemes surfaceTension '{smoothingRadius: 9}' "between 1.5 and 6"
+expect mmpsSolver unknownSurfaceTensionModel system/mpsSchemes surfaceTension "{model: potential}" "expected one of csf, pressureJump"
 # controlDict: ranges and contradictory settings
 expect mmpsSolver maxCourantRange system/controlDict maxCourant 2 "expected a number in (0, 1]"
 expect mmpsSolver maxDiffusionRange system/controlDict maxDiffusion 0.9 "expected a number in (0, 0.5]"

@@ -148,6 +148,13 @@ struct DeviceState {
     DeviceArray<int> flag;  // one int for atomics
     DeviceArray<double> perParticle;
 
+    // surfaceTension.model: pressureJump: the step's curvature as the jump of Eqs. (12)-(13); inactive otherwise.
+    LaplaceJump laplaceJump() const {
+        LaplaceJump jump;
+        if (s.laplaceJump) jump.kappa = kappa.data(), jump.table = s.table;
+        return jump;
+    }
+
     ParticleView<D> view(const Vec<D>* u) const {
         ParticleView<D> v;
         v.n = n;
@@ -472,7 +479,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
                              Launcher{});
         const bool implicit = s.implicitViscosity;
         const bool viscosity = s.viscosity && !implicit;
-        const bool surfaceTension = s.surfaceTension;
+        const bool surfaceForce = s.surfaceTension && !s.laplaceJump;  // else the jump of Eq. (12) carries it
         const Vec<D> g = s.gravity;
         const BoxWalls<D> walls = s.walls;
         const double* kappa = m.kappa.data();
@@ -486,7 +493,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             if (v.kind[i] != fluidKind) { us[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
-            if (surfaceTension && transition[i]) a += surfaceTensionAcceleration(i, v, pr, kappa[i], table, sp);
+            if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, pr, kappa[i], table, sp);
             if (implicit) acc[i] = a;
             else us[i] = v.velocity[i] + a * dt;
         });
@@ -519,6 +526,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         const double memory = s.compressibleMemory;
         const double* rest = m.restPressure.size() ? m.restPressure.data() : nullptr;
         const double* tb = s.acousticDamping ? m.dampingTime.data() : nullptr;
+        const LaplaceJump jump = m.laplaceJump();
         forEachParticle(n, [=] __device__(int i) {
             nd[i] = numberDensity(i, v, c.reG, &count[i]);
             in[i] = 0, src[i] = 0;
@@ -534,7 +542,8 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             if (detect && isFreeSurface(nd[i], count[i], c.n0G, c.neighboursG, fs)) return;
             in[i] = 1;
             const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
-            src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt);
+            src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt) +
+                     laplaceJumpSource(i, v, c, jump);
             // P^n (the PPE has not run yet) and the rest pressure: SemiImplicitSolver::assemblePressureEquation
             if (compressible)
                 src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +
@@ -551,7 +560,8 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
     t0 = Clock::now();
     {
         const ParticleView<D> v = m.view(m.uStar.data());
-        const PressureGradientScheme pg = s.pressureGradient;
+        PressureGradientScheme pg = s.pressureGradient;
+        pg.jump = m.laplaceJump();
         Vec<D>* un = m.uNew.data();
         forEachParticle(n, [=] __device__(int i) {
             un[i] = v.kind[i] == fluidKind ? v.velocity[i] + pressureAcceleration(i, v, c, pg) * dt : Vec<D>::zero();
