@@ -365,7 +365,7 @@ int readDimension(const std::string& caseDir) {
 
 ControlSettings readControlDict(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/controlDict");
-    d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "backend", "threads",
+    d.allowKeys({"endTime", "deltaT", "writeInterval", "maxCourant", "maxDiffusion", "maxCapillary", "backend", "threads",
                  "logInterval", "functions", "startFrom", "startTime", "stopAt", "maxSpeedRatio", "writeFields"});
     ControlSettings c;
     c.endTime = nonNegative(d, "endTime");
@@ -375,6 +375,8 @@ ControlSettings readControlDict(const std::string& caseDir) {
     if (c.maxCourant > 1) d.at("maxCourant").fail("expected a number in (0, 1]");
     c.maxDiffusion = positiveOr(d, "maxDiffusion", c.maxDiffusion);
     if (c.maxDiffusion > 0.5) d.at("maxDiffusion").fail("expected a number in (0, 0.5]");
+    c.maxCapillary = positiveOr(d, "maxCapillary", c.maxCapillary);
+    if (c.maxCapillary > 1) d.at("maxCapillary").fail("expected a number in (0, 1]");
     c.backend = d.getChoice("backend", c.backend, {"cpu", "cuda", "auto"});
     c.threads = d.get("threads", c.threads);
     if (c.threads < 0) d.at("threads").fail("expected 0 (all cores) or a positive number of threads");

@@ -29,6 +29,7 @@ struct ControlSettings {
     double writeInterval = 0;  // required, > 0: simulated time between written time directories
     double maxCourant = 0.2;   // dt <= maxCourant l0 / |u|max
     double maxDiffusion = 0.1; // dt <= maxDiffusion l0^2 / nu_max (explicit viscosity)
+    double maxCapillary = 1.0; // dt <= maxCapillary sqrt(rho_light l0^3 / (2 pi sigma)) (surface tension)
     std::string backend = "cpu"; // cpu | cuda | auto (mmpsSolver resolves auto to cpu or cuda)
     std::string backendDevice;   // the CUDA device's name, set by mmpsSolver
     int threads = 0;             // 0: all cores

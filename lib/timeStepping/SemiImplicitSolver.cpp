@@ -553,7 +553,7 @@ double SemiImplicitSolver<D>::stableTimeStep() const {
     // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
     double g = std::sqrt(norm2(gravity_));
     if (g > 0) dt = std::min(dt, std::sqrt(2.0 * s_.control.maxCourant * l0 / g));
-    if (capillaryTimeStep_ > 0) dt = std::min(dt, capillaryTimeStep_);
+    if (capillaryTimeStep_ > 0) dt = std::min(dt, s_.control.maxCapillary * capillaryTimeStep_);
     return dt;
 }
 
@@ -904,6 +904,7 @@ bool SemiImplicitSolver<D>::rereadControlDict() {
     change("deltaT", now.deltaT, c.deltaT);
     change("maxCourant", now.maxCourant, c.maxCourant);
     change("maxDiffusion", now.maxDiffusion, c.maxDiffusion);
+    change("maxCapillary", now.maxCapillary, c.maxCapillary);
     change("logInterval", now.logInterval, c.logInterval);
     change("maxSpeedRatio", now.maxSpeedRatio, c.maxSpeedRatio);
     if (c.stopAt != now.stopAt) changes += std::string(changes.empty() ? "" : ", ") + "stopAt " + now.stopAt + " -> " + c.stopAt;

@@ -67,6 +67,7 @@ expect mmpsSolver unknownSurfaceTensionModel system/mpsSchemes surfaceTension "{
 # controlDict: ranges and contradictory settings
 expect mmpsSolver maxCourantRange system/controlDict maxCourant 2 "expected a number in (0, 1]"
 expect mmpsSolver maxDiffusionRange system/controlDict maxDiffusion 0.9 "expected a number in (0, 0.5]"
+expect mmpsSolver maxCapillaryRange system/controlDict maxCapillary 1.5 "expected a number in (0, 1]"
 expect mmpsSolver negativeThreads system/controlDict threads -1 "key 'threads'"
 expect mmpsSolver unknownBackend system/controlDict backend gpu "key 'backend'"
 expect mmpsSolver deltaTOverEndTime system/controlDict deltaT 5 "deltaT is larger than endTime"
