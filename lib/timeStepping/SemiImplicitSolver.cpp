@@ -317,12 +317,8 @@ void SemiImplicitSolver<D>::chooseSoundSpeeds() {
     }
 }
 
-// The compressible term of Eq. (11) in the mixed source. The divergence part, (1 - gamma) div u/dt, has for a
-// compressible phase div u^{n+1} = -(P^{n+1} - P^n)/(rho C_s^2 dt); the density part, gamma (n - n0)/(n0 dt^2),
-// has the target n0 (1 + P^{n+1}/(rho C_s^2)). Together: (P^{n+1} - (1 - gamma) P^n)/(rho C_s^2 dt^2). The
-// paper's P^{n+1} alone is the gamma = 1 limit: with gamma = 0.01 a steady pressure P then compresses the phase
-// to P/(gamma rho C_s^2), 100 times its equation of state (a bubble under 0.2 m of water: -15 % in 0.1 s).
-// Returns the factor of P^n: 1 - gamma for "mixed", 0 for "paper".
+// Eq. (12) as this step evaluates it: the scheme of mpsSchemes pressureGradient, with the step's curvature as the
+// Laplace jump where surfaceTension.model is pressureJump.
 template <int D>
 PressureGradientScheme SemiImplicitSolver<D>::gradientScheme() const {
     PressureGradientScheme pg = models_.pressureGradient;
@@ -330,6 +326,12 @@ PressureGradientScheme SemiImplicitSolver<D>::gradientScheme() const {
     return pg;
 }
 
+// The compressible term of Eq. (11) in the mixed source. The divergence part, (1 - gamma) div u/dt, has for a
+// compressible phase div u^{n+1} = -(P^{n+1} - P^n)/(rho C_s^2 dt); the density part, gamma (n - n0)/(n0 dt^2),
+// has the target n0 (1 + P^{n+1}/(rho C_s^2)). Together: (P^{n+1} - (1 - gamma) P^n)/(rho C_s^2 dt^2). The
+// paper's P^{n+1} alone is the gamma = 1 limit: with gamma = 0.01 a steady pressure P then compresses the phase
+// to P/(gamma rho C_s^2), 100 times its equation of state (a bubble under 0.2 m of water: -15 % in 0.1 s).
+// Returns the factor of P^n: 1 - gamma for "mixed", 0 for "paper".
 template <int D>
 double SemiImplicitSolver<D>::compressibleMemory() const {
     return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gamma : 0.0;
