@@ -304,11 +304,20 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
         }
         std::vector<double> lo(g.dimension), hi(g.dimension); // bounding box, for the inside-domain check
         if (r.type == "box") {
-            e.allowKeys({"type", "min", "max", "phase", "velocity", "empty"});
+            e.allowKeys({"type", "min", "max", "phase", "velocity", "empty", "taylorGreen"});
             r.min = vectorOfDim(e.at("min"), g.dimension, "the case is " + dimName);
             r.max = vectorOfDim(e.at("max"), g.dimension, "the case is " + dimName);
             for (int k = 0; k < g.dimension; ++k)
                 if (!(r.max[k] > r.min[k])) e.at("max").fail("expected max > min in every component");
+            if (e.has("taylorGreen")) {
+                const DictEntry tg = e.at("taylorGreen");
+                tg.requireMap();
+                tg.allowKeys({"amplitude", "cell"});
+                r.taylorGreenAmplitude = tg.at("amplitude").asDouble();
+                if (!std::isfinite(r.taylorGreenAmplitude))
+                    tg.at("amplitude").fail("expected a finite speed (m/s)");
+                r.taylorGreenCell = tg.has("cell") ? positive(tg, "cell") : r.max[0] - r.min[0];
+            }
             lo = r.min, hi = r.max;
         } else if (r.type == "circle" || r.type == "sphere") {
             if (r.type == "circle" && g.dimension != 2) e.at("type").fail("a circle is 2D; use sphere in a 3D case");

@@ -114,6 +114,9 @@ struct Region {
     bool empty = false;           // empty: removes particles (a free surface above the fluid)
     int phase = -1;               // index into PhysicalProperties::phases
     std::vector<double> velocity; // initial velocity
+    // Taylor-Green vortices added to the initial velocity (box regions): amplitude U (0: none) and vortex cell L,
+    // anchored at the box's min corner (README "system/generateDict").
+    double taylorGreenAmplitude = 0, taylorGreenCell = 0;
     std::string where;            // "regions[i]" for messages
     int line = 0;
 };

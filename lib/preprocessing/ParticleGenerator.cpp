@@ -53,6 +53,19 @@ bool inside(const Region& r, const Vec<D>& x) {
     return false;
 }
 
+// Taylor-Green vortices in cells of side L from the box's min corner: in 2D u = U sin(kx) cos(ky),
+// v = -U cos(kx) sin(ky), k = pi / L, divergence-free and an exact decaying Navier-Stokes solution
+// (U exp(-2 nu k^2 t)) that also meets free-slip walls on the cell edges; in 3D the classical initial field
+// u = U sin(kx) cos(ky) cos(kz), v = -U cos(kx) sin(ky) cos(kz), w = 0 (divergence-free, not a steady mode).
+template <int D>
+void addTaylorGreen(const Region& r, const Vec<D>& x, Vec<D>& u) {
+    const double k = 3.14159265358979323846 / r.taylorGreenCell, U = r.taylorGreenAmplitude;
+    const double X = k * (x[0] - r.min[0]), Y = k * (x[1] - r.min[1]);
+    const double Z = D == 3 ? std::cos(k * (x[D - 1] - r.min[D - 1])) : 1.0;
+    u[0] += U * std::sin(X) * std::cos(Y) * Z;
+    u[1] -= U * std::cos(X) * std::sin(Y) * Z;
+}
+
 } // namespace
 
 template <int D>
@@ -85,6 +98,7 @@ ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& bo
                 if (!owner || owner->empty) continue;
                 Vec<D> u;
                 for (int k = 0; k < D; ++k) u[k] = owner->velocity[k];
+                if (owner->taylorGreenAmplitude != 0) addTaylorGreen<D>(*owner, x, u);
                 if (g.jitter > 0)  // after the region test, so that jitter does not change which particles exist
                     for (int k = 0; k < D; ++k) x[k] += g.jitter * l0 * unit(jitterEngine);
                 ps.add(x, u, owner->phase, fluidKind);

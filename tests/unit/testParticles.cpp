@@ -61,6 +61,32 @@ TEST_CASE("generator: later regions override earlier ones, empty regions remove 
     CHECK(air + water < 1000);  // the cylinder emptied some sites
 }
 
+TEST_CASE("generator: Taylor-Green vortices on top of the region's velocity, anchored at the box's corner", "[unit][generate]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] =
+        "spacing: 0.05\ndomain: {min: [0, 0], max: [1, 1]}\nregions:\n"
+        "  - {type: box, min: [0, 0], max: [1, 1], phase: water}\n"
+        "  - {type: box, min: [0.2, 0.4], max: [0.8, 1], phase: water, velocity: [0.5, 0], taylorGreen: {amplitude: 2, cell: 0.3}}\n";
+    CaseFixture c(files);
+    const CaseSettings s = readCase(c.dir());
+    const ParticleSet<2> ps = generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
+    const double k = 3.14159265358979323846 / 0.3;
+    std::size_t inVortices = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluidKind) continue;
+        const Vec<2> x = ps.position[i];
+        if (x[0] < 0.2 || x[0] > 0.8 || x[1] < 0.4) {  // the first region: at rest
+            CHECK(norm(ps.velocity[i]) == 0.0);
+            continue;
+        }
+        ++inVortices;
+        const double X = k * (x[0] - 0.2), Y = k * (x[1] - 0.4);
+        CHECK(ps.velocity[i][0] == Approx(0.5 + 2 * std::sin(X) * std::cos(Y)).margin(1e-12));
+        CHECK(ps.velocity[i][1] == Approx(-2 * std::cos(X) * std::sin(Y)).margin(1e-12));
+    }
+    CHECK(inVortices == 12 * 12);
+}
+
 TEMPLATE_TEST_CASE_SIG("VTU write/read round trip keeps every field bit for bit", "[unit][io]", ((int D), D), 2, 3) {
     ParticleSet<D> ps;
     for (int i = 0; i < 50; ++i) {

@@ -78,7 +78,15 @@ add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDi
 add_test(NAME bubbleSwarm2D COMMAND ${run} bubbleSwarm2D 0.25e-3 system/controlDict:endTime=0.1 --
          "dissipation_rate_end<=0" "dissipation_rate_end>=-50" "volume_change_heavy<=0.01" "bubbles_start>=36"
          "bubbles_start<=36" "particles_lost<=0")
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D PROPERTIES LABELS validation TIMEOUT 900)
+# Taylor-Green vortex (Re = 100) at the template's l0 = L/25, to t = 1 (about 30 s on one core): how much the
+# single-phase core dissipates beyond the viscosity. Measured: nu_eff = 1.72 nu (t = 1; 1.67 nu to t = 2, 3.0 nu at
+# l0 = L/12.5), amplitude -24.6 % at t = 1 against the exact decay: the collision model of Eqs. (20)-(21) takes
+# most of it (README "Status"). Checked: the scheme's share of the dissipation stays below the physical one
+# (nu_eff < 2 nu, a regression guard, not the exact solution), the amplitude within 30 % of the exact one, no
+# particle leaves the box.
+add_test(NAME taylorGreen2D COMMAND ${run} taylorGreen2D 0.02 system/controlDict:endTime=1.0 --
+         "effective_viscosity.rel_error<=1.0" "amplitude_end.rel_error<=0.30" "particles_left_box<=0")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D taylorGreen2D PROPERTIES LABELS validation TIMEOUT 900)
 # The 3D droplet takes 569 s on a quiet 2-core machine, more with another run beside it.
 set_tests_properties(squareDroplet3D PROPERTIES TIMEOUT 1500)
 
@@ -98,7 +106,7 @@ set_tests_properties(stabilityDensityRatio1000 stabilityCoalescenceBo200 stabili
 
 add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
-set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D taylorGreen2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
 # Restart and interruption on the rising bubble (l0 = 0.04, to t = 0.4): a restart at a write time and one after
 # SIGTERM reproduce the uninterrupted run bit for bit; stopAt: writeNow and an endTime edit during the run take

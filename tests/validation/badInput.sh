@@ -108,6 +108,8 @@ expect mmpsGenerate regionUnknownPhase system/generateDict - 'spacing: 0.0146\nd
 expect mmpsGenerate negativeRadius system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: circle, centre: [0.2, 0.2], radius: -0.1, phase: water}\n' "radius"
 expect mmpsGenerate unknownBoundary system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nboundary: {xMin: slippery, xMax: noSlip, yMin: noSlip, yMax: noSlip}\nregions:\n  - {type: box, min: [0, 0], max: [0.146, 0.292], phase: water}\n' "key 'boundary.xMin'"
 expect mmpsGenerate regionVelocityDimension system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.1, 0.1], phase: water, velocity: [1, 0, 0]}\n' "velocity"
+expect mmpsGenerate taylorGreenNegativeCell system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: box, min: [0, 0], max: [0.1, 0.1], phase: water, taylorGreen: {amplitude: 1, cell: -0.1}}\n' "key 'regions[0].taylorGreen.cell'"
+expect mmpsGenerate taylorGreenInCircle system/generateDict - 'spacing: 0.0146\ndomain: {min: [0, 0], max: [0.584, 0.365]}\nregions:\n  - {type: circle, centre: [0.2, 0.2], radius: 0.1, phase: water, taylorGreen: {amplitude: 1}}\n' "taylorGreen"
 # particle files and time directories
 expect_case mmpsSolver truncatedVtu 0/particles.vtu "truncated or corrupt" 'head -c 3000 0/particles.vtu > x && mv x 0/particles.vtu'
 expect_case mmpsSolver garbageVtu 0/particles.vtu "truncated or corrupt" 'echo "not xml at all" > 0/particles.vtu'
