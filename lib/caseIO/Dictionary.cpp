@@ -21,6 +21,28 @@ std::string formatNumber(double x) {
     s << x;
     return s.str();
 }
+// YAML keeps both entries of a key written twice in one map and lookups return the first, so the second (often
+// the user's edit at the end of a file) would be ignored without a word: an input error instead.
+void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path) {
+    if (n.IsMap()) {
+        std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
+        for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+            const int line = it->first.Mark().line + 1;
+            const std::string keyPath = path.empty() ? key : path + "." + key;
+            for (const auto& [other, otherLine] : seen)
+                if (other == key && !key.empty())
+                    throw InputError(file, keyPath, line,
+                                     "the key is written twice in the same dictionary (also at line " +
+                                         std::to_string(otherLine) + "); keep one of them");
+            seen.emplace_back(key, line);
+            rejectDuplicateKeys(it->second, file, keyPath);
+        }
+    } else if (n.IsSequence()) {
+        for (std::size_t i = 0; i < n.size(); ++i)
+            rejectDuplicateKeys(n[i], file, path + "[" + std::to_string(i) + "]");
+    }
+}
 } // namespace
 
 int editDistance(const std::string& a, const std::string& b) {
@@ -191,6 +213,7 @@ DictEntry readDictionary(const std::string& caseDir, const std::string& relPath)
         throw InputError(relPath, "", 0, std::string("cannot read: ") + e.what());
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);  // an empty file means all defaults
+    rejectDuplicateKeys(root, relPath, "");
     DictEntry d(root, relPath, "");
     d.requireMap();
     return d;

@@ -49,6 +49,8 @@ expect_case() {
 expect mmpsSolver yamlSyntax system/controlDict - 'endTime: [0.4\ndeltaT: 1e-3\nwriteInterval: 0.1\n' "YAML syntax error"
 expect mmpsSolver unknownKey system/controlDict - 'endTime: 0.4\ndeltaT: 1e-3\nwriteIntervall: 0.1\n' "did you mean 'writeInterval'"
 expect mmpsSolver wrongType system/controlDict endTime soon "expected a number"
+expect mmpsSolver duplicateKey system/controlDict - 'endTime: 0.4\ndeltaT: 1e-3\nwriteInterval: 0.1\nendTime: 1\n' "key 'endTime' (line 4): the key is written twice"
+expect mmpsSolver duplicateNestedKey system/mpsSchemes - 'collision:\n  enabled: true\n  alpha: 0.85\n  enabled: false\n' "key 'collision.enabled' (line 4)"
 expect mmpsSolver missingKey system/controlDict - 'endTime: 0.4\nwriteInterval: 0.1\n' "key 'deltaT'"
 expect mmpsSolver negativeEndTime system/controlDict endTime -1 "expected a number >= 0"
 expect mmpsSolver zeroWriteInterval system/controlDict writeInterval 0 "expected a number > 0"
