@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# A buoyant drop in Stokes flow: the risingBubble2D box and bubble (R = 0.25), the drop as viscous as the liquid,
+# no surface tension, Re = rho_l U 2R / mu about 0.03, so that its steady rise velocity has an independent
+# reference: U = 0.005605 (rho_l - rho_d) / mu, the finite-difference Stokes solution of bench/stokesDropReference.py
+# (extrapolated in the grid). What it measures is the multiphase step's balance of buoyancy, pressure and viscous
+# stress at a density jump, free of inertia, curvature and deformation (the drop moves by less than l0 over the
+# run). Each run goes to t = 1.5 s; the drop's velocity is the mean over t in [1.0, 1.5] (the start-up is over by
+# t = 1). Writes
+#   drop_density,mu,viscosity,spacing,particles,steps,wall_time_s,u_drop,u_stokes,rel_error
+#   bench/stokesDrop.sh [CASES="900:100 100:300"] [SPACINGS="0.05 0.025"] [SCHEMES="implicit explicit"] [OUT=bench/results/stokesDrop.csv]
+# CASES are drop_density:mu pairs (liquid rho 1000). Explicit viscosity at density ratio 10 takes dt = 0.1 l0^2 / nu
+# = 8e-5 s at l0 = 0.05 (about 4 minutes) and 2e-5 s at 0.025 (about an hour): the default skips that one.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cases="${1:-900:100 100:300}"
+spacings="${2:-0.05 0.025}"
+schemes="${3:-implicit explicit}"
+out="${4:-$root/bench/results/stokesDrop.csv}"
+. "$root/etc/bashrc"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$(dirname "$out")"
+echo "drop_density,mu,viscosity,spacing,particles,steps,wall_time_s,u_drop,u_stokes,rel_error" > "$out"
+for pair in $cases; do
+  rho_d="${pair%%:*}"; mu="${pair#*:}"
+  for spacing in $spacings; do
+    for scheme in $schemes; do
+      if [ "$scheme" = explicit ] && [ -z "${SPACINGS_EXPLICIT_ALL:-}" ] && python3 -c "import sys; sys.exit(0 if $rho_d < 500 and $spacing < 0.05 else 1)"; then
+        echo "skipped: drop rho $rho_d, l0 = $spacing, explicit (about an hour; SPACINGS_EXPLICIT_ALL=1 runs it)"
+        continue
+      fi
+      c="$work/drop_${rho_d}_${spacing}_$scheme"
+      cp -r "$root/caseTemplates/risingBubble2D" "$c"
+      cat > "$c/constant/physicalProperties" <<EOF
+gravity: [0, -0.98]
+phases:
+  liquid: {rho: 1000, mu: $mu, compressible: true}
+  gas: {rho: $rho_d, mu: $mu, compressible: true}
+EOF
+      mmpsDictionary -case "$c" system/generateDict -entry spacing -set "$spacing" > /dev/null
+      mmpsDictionary -case "$c" system/controlDict -entry endTime -set 1.5 > /dev/null
+      mmpsDictionary -case "$c" system/controlDict -entry writeInterval -set 0.5 > /dev/null
+      printf 'viscosity: {scheme: %s}\n' "$scheme" >> "$c/system/mpsSchemes"
+      if ! { mmpsGenerate -case "$c" > "$c/log.mmpsGenerate" && mmpsSolver -case "$c" > "$c/log.mmpsSolver" 2>&1; }; then
+        echo "drop rho $rho_d, l0 = $spacing, $scheme: the run failed: $(grep -h 'error' "$c/log.mmpsSolver" | tail -1 | cut -c1-160)"
+        echo "$rho_d,$mu,$scheme,$spacing,failed,,,,," >> "$out"
+        continue
+      fi
+      IFS=, read -r particles _ steps wall _ < <(tail -n 1 "$c/postProcessing/solverPerformance.csv")
+      python3 - "$c" "$rho_d" "$mu" "$scheme" "$spacing" "$particles" "$steps" "$wall" >> "$out" <<'PY'
+import csv, sys
+case, rho_d, mu, scheme, spacing, particles, steps, wall = sys.argv[1:]
+rows = list(csv.DictReader(open(f"{case}/postProcessing/bubbles.csv")))
+by_time = {}
+for r in rows:  # the largest bubble at each time (the drop stays one)
+    t = float(r["time"])
+    if t not in by_time or float(r["volume"]) > float(by_time[t]["volume"]):
+        by_time[t] = r
+v = [float(r["v"]) for t, r in by_time.items() if 1.0 - 1e-9 <= t <= 1.5 + 1e-9]
+u = sum(v) / len(v)
+ref = 0.005605 * (1000 - float(rho_d)) / float(mu)
+print(f"{rho_d},{mu},{scheme},{spacing},{particles},{steps},{wall},{u:.6g},{ref:.6g},{(u - ref) / ref:.4f}")
+PY
+      tail -n 1 "$out"
+    done
+  done
+done
+echo "written $out"
