@@ -25,7 +25,7 @@ for pair in $cases; do
   rho_d="${pair%%:*}"; mu="${pair#*:}"
   for spacing in $spacings; do
     for scheme in $schemes; do
-      if [ "$scheme" = explicit ] && [ -z "${SPACINGS_EXPLICIT_ALL:-}" ] && python3 -c "import sys; sys.exit(0 if $rho_d < 500 and $spacing < 0.05 else 1)"; then
+      if [ "$scheme" = explicit ] && [ -z "${SPACINGS_EXPLICIT_ALL:-}" ] && awk "BEGIN { exit !($rho_d < 500 && $spacing < 0.05) }"; then
         echo "skipped: drop rho $rho_d, l0 = $spacing, explicit (about an hour; SPACINGS_EXPLICIT_ALL=1 runs it)"
         continue
       fi
@@ -47,17 +47,13 @@ EOF
         continue
       fi
       IFS=, read -r particles _ steps wall _ < <(tail -n 1 "$c/postProcessing/solverPerformance.csv")
-      python3 - "$c" "$rho_d" "$mu" "$scheme" "$spacing" "$particles" "$steps" "$wall" >> "$out" <<'PY'
-import csv, sys
+      PYTHONPATH="$root/utilities/python" python3 - "$c" "$rho_d" "$mu" "$scheme" "$spacing" "$particles" "$steps" "$wall" >> "$out" <<'PY'
+import sys
+from risingBubble import read_bubbles
 case, rho_d, mu, scheme, spacing, particles, steps, wall = sys.argv[1:]
-rows = list(csv.DictReader(open(f"{case}/postProcessing/bubbles.csv")))
-by_time = {}
-for r in rows:  # the largest bubble at each time (the drop stays one)
-    t = float(r["time"])
-    if t not in by_time or float(r["volume"]) > float(by_time[t]["volume"]):
-        by_time[t] = r
-v = [float(r["v"]) for t, r in by_time.items() if 1.0 - 1e-9 <= t <= 1.5 + 1e-9]
-u = sum(v) / len(v)
+b = read_bubbles(case, 2)  # the drop phase's mean velocity at each sampled time (column 4)
+late = (b[:, 0] >= 1.0 - 1e-9) & (b[:, 0] <= 1.5 + 1e-9)
+u = float(b[late, 4].mean())
 ref = 0.005605 * (1000 - float(rho_d)) / float(mu)
 print(f"{rho_d},{mu},{scheme},{spacing},{particles},{steps},{wall},{u:.6g},{ref:.6g},{(u - ref) / ref:.4f}")
 PY

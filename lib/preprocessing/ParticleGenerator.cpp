@@ -59,7 +59,7 @@ bool inside(const Region& r, const Vec<D>& x) {
 // u = U sin(kx) cos(ky) cos(kz), v = -U cos(kx) sin(ky) cos(kz), w = 0 (divergence-free, not a steady mode).
 template <int D>
 void addTaylorGreen(const Region& r, const Vec<D>& x, Vec<D>& u) {
-    const double k = 3.14159265358979323846 / r.taylorGreenCell, U = r.taylorGreenAmplitude;
+    const double k = M_PI / r.taylorGreenCell, U = r.taylorGreenAmplitude;
     const double X = k * (x[0] - r.min[0]), Y = k * (x[1] - r.min[1]);
     const double Z = D == 3 ? std::cos(k * (x[D - 1] - r.min[D - 1])) : 1.0;
     u[0] += U * std::sin(X) * std::cos(Y) * Z;

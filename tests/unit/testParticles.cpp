@@ -7,6 +7,7 @@
 #include "timeStepping/SemiImplicitSolver.hpp"
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -70,7 +71,7 @@ TEST_CASE("generator: Taylor-Green vortices on top of the region's velocity, anc
     CaseFixture c(files);
     const CaseSettings s = readCase(c.dir());
     const ParticleSet<2> ps = generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
-    const double k = 3.14159265358979323846 / 0.3;
+    const double k = M_PI / 0.3;
     std::size_t inVortices = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
         if (ps.kind[i] != fluidKind) continue;

@@ -64,8 +64,6 @@ def main():
             lo, hi = x[fl].min(axis=0), x[fl].max(axis=0)
             y_top = hi[1]
             solid = x[d["kind"] != mp.KIND_FLUID]
-            box_lo, box_hi = solid.min(axis=0), solid.max(axis=0)
-            tol = 1e-9 * max(1.0, float(np.abs(solid).max()))
             order0 = np.argsort(ids[fl])
             ids0, pos0 = ids[fl][order0], x[fl][order0]
             y_mean0 = float(x[fl, 1].mean())
@@ -94,7 +92,7 @@ def main():
             if np.any(ids0[k] != idf):
                 raise mp.PostError(f"{src}: fluid particle ids not present at the first time")
             max_disp = float(np.max([max_disp, np.linalg.norm(xf - pos0[k], axis=1).max()]))
-            left |= not bool(np.all((xf >= box_lo - tol) & (xf <= box_hi + tol)))  # NaN counts as left
+            left |= mp.outside_walls(xf, solid)
         last = d
 
     fl = last["kind"] == mp.KIND_FLUID

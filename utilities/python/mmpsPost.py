@@ -227,6 +227,14 @@ def plot_phase_snapshots(case_dir, wanted, path, title, panel=(2.6, 3.4), dot=0.
     plt.close(fig)
 
 
+def outside_walls(points, solid):
+    """True if any of points (N, k) lies outside the bounding box of the wall and dummy particles solid (M, >= k),
+    within a rounding tolerance; a NaN position counts as outside."""
+    s = np.asarray(solid)[:, :points.shape[1]]
+    tol = 1e-9 * max(1.0, float(np.abs(s).max()))
+    return not bool(np.all((points >= s.min(axis=0) - tol) & (points <= s.max(axis=0) + tol)))
+
+
 def rel_error(value, reference):
     """(value - reference)/reference (NaN stays NaN, so that it fails a check), None where the reference is 0
     or unknown."""

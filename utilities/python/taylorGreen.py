@@ -69,8 +69,7 @@ def main():
         ke_exact = float(np.mean(0.5 * np.sum((A_exact * e) ** 2, axis=1)))
         err = float(np.sqrt(np.mean(np.sum((u - A_exact * e) ** 2, axis=1))) / abs(A_exact))
         if len(solid):
-            tol = 1e-9 * max(1.0, float(np.abs(solid).max()))
-            left |= not bool(np.all((x >= solid[:, :2].min(axis=0) - tol) & (x <= solid[:, :2].max(axis=0) + tol)))
+            left |= mp.outside_walls(x, solid)
         history.append((t, A, A_exact, ke, ke_exact, err))
         last = (x, u)
     if len(history) < 2:
