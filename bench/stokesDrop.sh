@@ -7,14 +7,15 @@
 # run). Each run goes to t = 1.5 s; the drop's velocity is the mean over t in [1.0, 1.5] (the start-up is over by
 # t = 1). Writes
 #   drop_density,mu,viscosity,spacing,particles,steps,wall_time_s,u_drop,u_stokes,rel_error
-#   bench/stokesDrop.sh [CASES="900:100 100:300"] [SPACINGS="0.05 0.025"] [SCHEMES="implicit explicit"] [OUT=bench/results/stokesDrop.csv]
+#   bench/stokesDrop.sh [CASES="900:100 100:300"] [SPACINGS="0.05 0.025"] [SCHEMES="implicit implicit-plain explicit"] [OUT=bench/results/stokesDrop.csv]
+# implicit-plain is the implicit scheme without viscosity.pressurePredictor (the splitting it corrects).
 # CASES are drop_density:mu pairs (liquid rho 1000). Explicit viscosity at density ratio 10 takes dt = 0.1 l0^2 / nu
 # = 8e-5 s at l0 = 0.05 (about 4 minutes) and 2e-5 s at 0.025 (about an hour): the default skips that one.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cases="${1:-900:100 100:300}"
 spacings="${2:-0.05 0.025}"
-schemes="${3:-implicit explicit}"
+schemes="${3:-implicit implicit-plain explicit}"
 out="${4:-$root/bench/results/stokesDrop.csv}"
 . "$root/etc/bashrc"
 work="$(mktemp -d)"
@@ -40,7 +41,10 @@ EOF
       mmpsDictionary -case "$c" system/generateDict -entry spacing -set "$spacing" > /dev/null
       mmpsDictionary -case "$c" system/controlDict -entry endTime -set 1.5 > /dev/null
       mmpsDictionary -case "$c" system/controlDict -entry writeInterval -set 0.5 > /dev/null
-      printf 'viscosity: {scheme: %s}\n' "$scheme" >> "$c/system/mpsSchemes"
+      case "$scheme" in  # implicit-plain: the implicit scheme without its pressure predictor
+        implicit-plain) printf 'viscosity: {scheme: implicit, pressurePredictor: false}\n' >> "$c/system/mpsSchemes" ;;
+        *) printf 'viscosity: {scheme: %s}\n' "$scheme" >> "$c/system/mpsSchemes" ;;
+      esac
       if ! { mmpsGenerate -case "$c" > "$c/log.mmpsGenerate" && mmpsSolver -case "$c" > "$c/log.mmpsSolver" 2>&1; }; then
         echo "drop rho $rho_d, l0 = $spacing, $scheme: the run failed: $(grep -h 'error' "$c/log.mmpsSolver" | tail -1 | cut -c1-160)"
         echo "$rho_d,$mu,$scheme,$spacing,failed,,,,," >> "$out"

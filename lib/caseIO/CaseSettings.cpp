@@ -147,8 +147,9 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     if (!(s.densitySelfWeight >= 0 && s.densitySelfWeight <= 1e3)) ds.at("selfWeight").fail("expected a number in [0, 1000]");
 
     const DictEntry visc = d.optionalMap("viscosity");
-    visc.allowKeys({"scheme"});
+    visc.allowKeys({"scheme", "pressurePredictor"});
     s.viscosityScheme = visc.getChoice("scheme", s.viscosityScheme, {"explicit", "implicit"});
+    s.viscosityPressurePredictor = visc.get("pressurePredictor", s.viscosityPressurePredictor);
 
     const DictEntry st = d.optionalMap("surfaceTension");
     st.allowKeys({"model", "smoothingRadius", "fitRadius"});

@@ -85,6 +85,18 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
         for (vtkIdType i = 0; i < n; ++i) rest->SetValue(i, ps.restPressure[i]);
         pd->AddArray(rest);
     }
+    if (ps.pressureAcceleration.size() == ps.size() && n > 0) {  // viscosity.pressurePredictor; kept for restarts
+        vtkNew<vtkDoubleArray> acceleration;
+        acceleration->SetName("pressureAcceleration");
+        acceleration->SetNumberOfComponents(3);
+        acceleration->SetNumberOfTuples(n);
+        for (vtkIdType i = 0; i < n; ++i) {
+            double a[3] = {0, 0, 0};
+            for (int k = 0; k < D; ++k) a[k] = ps.pressureAcceleration[i][k];
+            acceleration->SetTuple(i, a);
+        }
+        pd->AddArray(acceleration);
+    }
     for (const auto& [name, values] : extra) {
         vtkNew<vtkDoubleArray> a;
         a->SetName(name.c_str());
@@ -304,6 +316,20 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
             if (!std::isfinite(ps.restPressure[i]))
                 throw InputError(file, "restPressure", 0, "particle " + std::to_string(ps.id[i]) +
                                                               " has a non-finite rest pressure; the file is corrupt");
+        }
+    }
+    if (pd->GetArray("pressureAcceleration")) {
+        vtkDataArray* acceleration = array("pressureAcceleration", 3);
+        ps.pressureAcceleration.resize(std::size_t(n));
+        for (vtkIdType i = 0; i < n; ++i) {
+            double a[3];
+            acceleration->GetTuple(i, a);
+            for (int k = 0; k < D; ++k) {
+                ps.pressureAcceleration[i][k] = a[k];
+                if (!std::isfinite(a[k]))
+                    throw InputError(file, "pressureAcceleration", 0, "particle " + std::to_string(ps.id[i]) +
+                                                                          " has a non-finite value; the file is corrupt");
+            }
         }
     }
     double t = 0;

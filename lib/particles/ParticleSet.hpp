@@ -23,6 +23,9 @@ struct ParticleSet {
     // Pressure at which a particle of a compressible phase is unstressed (compressibility.restState:
     // equilibrium); empty when the case does not use it.
     std::vector<double> restPressure;
+    // The last step's pressure acceleration -(1/rho) grad P (Eq. 12), which the next implicit viscous solve
+    // carries (mpsSchemes viscosity.pressurePredictor); empty when the case does not use it.
+    std::vector<Vec<D>> pressureAcceleration;
 
     std::size_t size() const { return position.size(); }
 
@@ -44,6 +47,7 @@ struct ParticleSet {
         permute(position, order), permute(velocity, order), permute(pressure, order);
         permute(id, order), permute(phase, order), permute(kind, order);
         if (!restPressure.empty()) permute(restPressure, order);
+        if (!pressureAcceleration.empty()) permute(pressureAcceleration, order);
     }
 
     std::size_t count(int kindValue) const {

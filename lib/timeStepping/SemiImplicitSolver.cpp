@@ -53,7 +53,9 @@ std::string ActiveModels::describe() const {
     add(laplaceJump, "surface tension (the Laplace jump of the CCSF curvature, Eqs. 16-19, carried by Eqs. 12-13: "
                      "surfaceTension.model pressureJump, not the paper's Eq. 14)");
     add(viscosity && !implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, explicit)");
-    add(viscosity && implicitViscosity, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
+    add(viscosity && implicitViscosity && !pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
+    add(pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler with the previous "
+                           "step's pressure acceleration)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
     add(compressible && !compressiblePaper, "compressible term (Eq. 11, mixed form)");
     add(compressible && compressiblePaper, "compressible term (Eq. 11, the paper's form)");
@@ -168,6 +170,16 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     if (models_.viscosity && s_.schemes.viscosityScheme == "implicit") {
         implicitViscosity_ = std::make_unique<ImplicitViscosity<D>>(s_.viscositySolution);
         models_.implicitViscosity = true;
+        models_.pressurePredictor = s_.schemes.viscosityPressurePredictor;
+    }
+    if (!models_.pressurePredictor) {
+        ps_.pressureAcceleration.clear();
+    } else if (ps_.pressureAcceleration.size() != ps_.size()) {
+        // A first start, or a restart from a file written without it: the first step is the plain splitting.
+        if (restarted_)
+            log::info("the start time's particles.vtu has no pressureAcceleration: the first step's implicit viscous "
+                      "solve runs without the previous pressure (viscosity.pressurePredictor)");
+        ps_.pressureAcceleration.assign(ps_.size(), Vec<D>::zero());
     }
 
     // The neighbour grid covers the box, its wall layers and one spacing of margin.
@@ -201,6 +213,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     cuda::DeviceStepSetup<D> d;
     d.c = c_, d.walls = walls_, d.gravity = gravity_;
     d.viscosity = models_.viscosity, d.implicitViscosity = models_.implicitViscosity;
+    d.pressurePredictor = models_.pressurePredictor;
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
     d.laplaceJump = models_.laplaceJump;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
@@ -600,11 +613,13 @@ void SemiImplicitSolver<D>::advance(double dt) {
         const SurfaceTensionTable& table = surfaceTension_;
         const SurfaceTensionParameters sp = surfaceParameters_;
         const bool surfaceForce = surfaceTension && !models_.laplaceJump;
+        const Vec<D>* pressureShare = models_.pressurePredictor ? ps_.pressureAcceleration.data() : nullptr;
         cpu::forEachParticle(n, [&](int i) {
             if (v.kind[i] != fluidKind) { uStar_[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
             if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
+            if (pressureShare) a += pressureShare[i];
             if (implicit) explicitAcceleration_[i] = a;
             else uStar_[i] = v.velocity[i] + a * dt;
         });
@@ -612,6 +627,12 @@ void SemiImplicitSolver<D>::advance(double dt) {
             lastViscousSolve_ = implicitViscosity_->predict(v, c, walls, dt, explicitAcceleration_, uStar_);
             checkViscousSolve();
         }
+        // viscosity.pressurePredictor: the solve saw the velocity with the pressure's share; the projection below
+        // takes the whole pressure again, so its share leaves u* here. What stays is the viscous smoothing of it.
+        if (pressureShare)
+            cpu::forEachParticle(n, [&](int i) {
+                if (v.kind[i] == fluidKind) uStar_[i] -= pressureShare[i] * dt;
+            });
         for (int i = 0; i < n; ++i)
             if (ps_.kind[i] == fluidKind) ps_.position[i] += uStar_[i] * dt;
     }
@@ -644,6 +665,8 @@ void SemiImplicitSolver<D>::advance(double dt) {
             });
         }
         if (models_.acousticDamping) relaxPressure(dt);
+        if (models_.pressurePredictor)  // for the next step's viscous solve (collision is not a pressure force)
+            cpu::forEachParticle(n, [&](int i) { ps_.pressureAcceleration[i] = (uNew_[i] - uStar_[i]) * (1.0 / dt); });
         if (models_.collision) {
             const ParticleView<D> v = view(uNew_);
             const CollisionParameters col = collision_;

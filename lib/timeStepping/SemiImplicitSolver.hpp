@@ -28,6 +28,7 @@ namespace mmps {
 struct ActiveModels {
     bool viscosity = false;     // some phase has mu > 0
     bool implicitViscosity = false; // mpsSchemes viscosity.scheme: implicit
+    bool pressurePredictor = false; // implicit, with viscosity.pressurePredictor
     bool gravity = false;       // |g| > 0
     bool freeSurface = false;   // the fluid does not fill the box
     PressureGradientScheme pressureGradient; // mpsSchemes pressureGradient

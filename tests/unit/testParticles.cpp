@@ -249,7 +249,7 @@ TEST_CASE("rest pressure: a closed compressible column starts in hydrostatic equ
     CHECK(uEquilibrium < 0.2 * uLattice);
 }
 
-TEST_CASE("the rest pressure survives the VTU round trip", "[unit][io]") {
+TEST_CASE("the rest pressure and the pressure acceleration survive the VTU round trip", "[unit][io]") {
     ParticleSet<2> ps;
     for (int i = 0; i < 10; ++i) ps.add(Vec<2>{{0.01 * i, 0}}, Vec<2>::zero(), 0, 0);
     CaseFixture c(std::map<std::string, std::string>{});
@@ -260,6 +260,13 @@ TEST_CASE("the rest pressure survives the VTU round trip", "[unit][io]") {
     for (int i = 0; i < 10; ++i) ps.restPressure.push_back(100.0 * i + 0.125);
     writeParticles<2>(file, ps, 0);
     CHECK(readParticles<2>(file).restPressure == ps.restPressure);
+    CHECK(readParticles<2>(file).pressureAcceleration.empty());
+    for (int i = 0; i < 10; ++i) ps.pressureAcceleration.push_back(Vec<2>{{-0.25 * i, 9.81 + 1e-3 * i}});
+    writeParticles<2>(file, ps, 0);
+    const ParticleSet<2> back = readParticles<2>(file);
+    REQUIRE(back.pressureAcceleration.size() == ps.size());
+    for (int i = 0; i < 10; ++i)
+        for (int k = 0; k < 2; ++k) CHECK(back.pressureAcceleration[i][k] == ps.pressureAcceleration[i][k]);
 }
 
 // compressibility.acousticDamping: the same column started from the lattice rings with its acoustic mode (period

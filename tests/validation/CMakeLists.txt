@@ -108,6 +108,13 @@ add_test(NAME badInput COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/badInput.sh ${CMAKE_S
 set_tests_properties(badInput PROPERTIES LABELS "validation;input" TIMEOUT 300)
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D taylorGreen2D badInput PROPERTIES ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
 
+# The implicit viscosity's pressure predictor on the Stokes drop of bench/stokesDrop.sh (three runs at l0 = 0.05,
+# about a minute on one core): the implicit step gives the explicit one's drop velocity within 0.1 % where both
+# run at one dt (density ratio 0.9), and the drop at density ratio 10 within 8 % of the Stokes reference (limits
+# and measured numbers in the script).
+add_test(NAME stokesDrop COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stokesDrop.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(stokesDrop PROPERTIES LABELS validation TIMEOUT 600 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")
+
 # Restart and interruption on the rising bubble (l0 = 0.04, to t = 0.4): a restart at a write time and one after
 # SIGTERM reproduce the uninterrupted run bit for bit; stopAt: writeNow and an endTime edit during the run take
 # effect; an incomplete time directory is skipped with a message.

@@ -89,6 +89,7 @@ expect mmpsSolver unknownPreconditioner system/mpsSolution pressure/precondition
 expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
 expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
 expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
+expect mmpsSolver pressurePredictorNotBool system/mpsSchemes viscosity "viscosity: {scheme: implicit, pressurePredictor: sometimes}" "key 'viscosity.pressurePredictor'"
 expect mmpsSolver shiftingCapTooLarge system/mpsSchemes particleShifting "particleShifting: {enabled: true, maxShift: 2}" "expected a number in (0, 0.5]"
 expect mmpsGenerate jitterTooLarge system/generateDict jitter 0.5 "key 'jitter'"
 expect mmpsSolver negativeAcousticDamping system/mpsSchemes compressibility "compressibility: {acousticDamping: -1}" "key 'compressibility.acousticDamping'"

@@ -5,8 +5,11 @@
 #  C  a run stopped by SIGTERM part-way (it writes the current time and exits 0), then restarted;
 #  D  a run told to stop by editing controlDict (stopAt: writeNow), and one whose writeInterval and endTime are
 #     edited during the run;
-#  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so.
-# B and C must reproduce A bit for bit at t = 0.4: every particle array, and the bubbles and stability CSVs.
+#  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so;
+#  F  A and B again with implicit viscosity, whose pressure predictor carries the last step's pressure
+#     acceleration from step to step (the point array pressureAcceleration of particles.vtu).
+# B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
+# and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
 set -uo pipefail
 root="$1"; work="$2/restart"
@@ -100,6 +103,21 @@ set_entry "$work/E" endTime 0.5
 mmpsSolver -case "$work/E" > "$work/E/log.3" 2>&1 || fail "E: restart beside an incomplete directory failed"
 grep -q "skipping the incomplete time directory 0.45/" "$work/E/log.3" || fail "E: the incomplete directory was not reported"
 grep -q "start    t = 0.4 " "$work/E/log.3" || fail "E: did not restart from 0.4"
+
+# F: implicit viscosity (viscosity.pressurePredictor on, its default), uninterrupted against a restart at t = 0.1
+cp -r "$base" "$work/F_A"
+printf 'viscosity:\n  scheme: implicit\n' >> "$work/F_A/system/mpsSchemes"
+cp -r "$work/F_A" "$work/F_B"
+mmpsSolver -case "$work/F_A" > "$work/F_A/log.mmpsSolver" 2>&1 || fail "F: uninterrupted implicit run failed"
+grep -q "with the previous step's pressure acceleration" "$work/F_A/log.mmpsSolver" || fail "F: the log does not list the pressure predictor"
+set_entry "$work/F_B" endTime 0.1
+mmpsSolver -case "$work/F_B" > "$work/F_B/log.1" 2>&1 || fail "F: first leg failed"
+set_entry "$work/F_B" endTime 0.4
+set_entry "$work/F_B" startFrom latestTime
+mmpsSolver -case "$work/F_B" > "$work/F_B/log.2" 2>&1 || fail "F: restart failed"
+grep -q "has no pressureAcceleration" "$work/F_B/log.2" && fail "F: the restart did not find pressureAcceleration in 0.1/particles.vtu"
+python3 "$work/compare.py" "$work/F_A" "$work/F_B" | sed 's/^/F (implicit) restart against uninterrupted: /'
+[ "${PIPESTATUS[0]}" -eq 0 ] || fail "F: the implicit restart differs"
 
 echo "$fails failures"
 [ $fails -eq 0 ]

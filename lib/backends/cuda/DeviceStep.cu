@@ -121,6 +121,7 @@ struct DeviceState {
     DeviceArray<Vec<D>> position, velocity;
     DeviceArray<double> pressure;
     DeviceArray<double> restPressure;  // empty unless compressibility.restState: equilibrium
+    DeviceArray<Vec<D>> pressureAcceleration;  // empty unless viscosity.pressurePredictor
     DeviceArray<std::int64_t> id;
     DeviceArray<int> kind, phase;
     DeviceArray<double> phaseRho, rho, smoothedRho, mu;
@@ -141,7 +142,7 @@ struct DeviceState {
     DeviceArray<int> rowOf, particleOfRow, rowPtr, col;
     DeviceArray<double> val, b, x, r, z, p, q, invDiagonal;
     // reorder scratch and the last good state
-    DeviceArray<Vec<D>> scratchVec, goodPosition, goodVelocity;
+    DeviceArray<Vec<D>> scratchVec, goodPosition, goodVelocity, goodPressureAcceleration;
     DeviceArray<double> scratchDouble, goodPressure, goodRestPressure;
     DeviceArray<std::int64_t> scratchId, goodId;
     DeviceArray<int> scratchInt, goodKind, goodPhase;
@@ -389,6 +390,7 @@ struct DeviceState {
         copy(position, goodPosition), copy(velocity, goodVelocity), copy(pressure, goodPressure);
         copy(id, goodId), copy(kind, goodKind), copy(phase, goodPhase);
         if (restPressure.size()) copy(restPressure, goodRestPressure);
+        if (pressureAcceleration.size()) copy(pressureAcceleration, goodPressureAcceleration);
     }
 };
 
@@ -410,6 +412,7 @@ DeviceStep<D>::DeviceStep(const DeviceStepSetup<D>& setup, const ParticleSet<D>&
     m.position.upload(ps.position), m.velocity.upload(ps.velocity), m.pressure.upload(ps.pressure);
     m.id.upload(ps.id), m.kind.upload(ps.kind), m.phase.upload(ps.phase);
     if (ps.restPressure.size() == ps.size()) m.restPressure.upload(ps.restPressure);
+    if (setup.pressurePredictor) m.pressureAcceleration.upload(ps.pressureAcceleration);  // the solver sized it
     m.tableRho.upload(setup.phaseRho), m.tableMu.upload(setup.phaseMu), m.soundSpeed.upload(setup.soundSpeed);
     if (setup.acousticDamping) m.dampingTime.upload(setup.dampingTime), m.previousPressure.resize(n);
     m.phaseRho.resize(n), m.rho.resize(n), m.smoothedRho.resize(n), m.mu.resize(n);
@@ -450,6 +453,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         m.permute(m.pressure, m.scratchDouble), m.permute(m.id, m.scratchId);
         m.permute(m.kind, m.scratchInt), m.permute(m.phase, m.scratchInt);
         if (m.restPressure.size()) m.permute(m.restPressure, m.scratchDouble);
+        if (m.pressureAcceleration.size()) m.permute(m.pressureAcceleration, m.scratchVec);
         m.grid.cellStart = m.cellStart.data(), m.grid.sorted = m.sorted.data();
         m.updateMaterial();
     }
@@ -489,15 +493,23 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         const SurfaceTensionParameters sp = s.surface;
         Vec<D>* us = m.uStar.data();
         Vec<D>* acc = m.acceleration.data();
+        const Vec<D>* pressureShare = s.pressurePredictor ? m.pressureAcceleration.data() : nullptr;
         forEachParticle(n, [=] __device__(int i) {
             if (v.kind[i] != fluidKind) { us[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
             if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, pr, kappa[i], table, sp);
+            if (pressureShare) a += pressureShare[i];
             if (implicit) acc[i] = a;
             else us[i] = v.velocity[i] + a * dt;
         });
         if (implicit) report.viscous = m.solveViscosity(dt);
+        if (pressureShare) {  // SemiImplicitSolver::advance: the pressure's share leaves u* before the projection
+            const int* kd = m.kind.data();
+            forEachParticle(n, [=] __device__(int i) {
+                if (kd[i] == fluidKind) us[i] -= pressureShare[i] * dt;
+            });
+        }
         Vec<D>* x = m.position.data();
         const int* k = m.kind.data();
         forEachParticle(n, [=] __device__(int i) {
@@ -566,6 +578,11 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         forEachParticle(n, [=] __device__(int i) {
             un[i] = v.kind[i] == fluidKind ? v.velocity[i] + pressureAcceleration(i, v, c, pg) * dt : Vec<D>::zero();
         });
+        if (s.pressurePredictor) {  // for the next step's viscous solve
+            Vec<D>* ap = m.pressureAcceleration.data();
+            const Vec<D>* us = m.uStar.data();
+            forEachParticle(n, [=] __device__(int i) { ap[i] = (un[i] - us[i]) * (1.0 / dt); });
+        }
         if (s.acousticDamping) {  // SemiImplicitSolver::relaxPressure
             double* p = m.pressure.data();
             const double* pprev = m.previousPressure.data();
@@ -691,6 +708,7 @@ void DeviceStep<D>::download(ParticleSet<D>& ps, std::vector<double>* numberDens
     m.position.download(ps.position), m.velocity.download(ps.velocity), m.pressure.download(ps.pressure);
     m.id.download(ps.id), m.kind.download(ps.kind), m.phase.download(ps.phase);
     if (m.restPressure.size()) m.restPressure.download(ps.restPressure);
+    if (m.pressureAcceleration.size()) m.pressureAcceleration.download(ps.pressureAcceleration);
     if (numberDensity) m.numberDensity.download(*numberDensity);
     if (density) m.rho.download(*density);
     if (curvature && m.s.surfaceTension) m.kappa.download(*curvature);
@@ -706,6 +724,7 @@ void DeviceStep<D>::downloadGood(ParticleSet<D>& ps) const {
     m.goodPosition.download(ps.position), m.goodVelocity.download(ps.velocity), m.goodPressure.download(ps.pressure);
     m.goodId.download(ps.id), m.goodKind.download(ps.kind), m.goodPhase.download(ps.phase);
     if (m.goodRestPressure.size()) m.goodRestPressure.download(ps.restPressure);
+    if (m.goodPressureAcceleration.size()) m.goodPressureAcceleration.download(ps.pressureAcceleration);
 }
 
 template class DeviceStep<2>;

@@ -29,6 +29,7 @@ struct DeviceStepSetup {
     BoxWalls<D> walls;
     Vec<D> gravity;
     bool viscosity = false, implicitViscosity = false, densitySmoothing = false, surfaceTension = false;
+    bool pressurePredictor = false;  // viscosity.pressurePredictor with the implicit scheme
     bool laplaceJump = false;  // surfaceTension.model: pressureJump (LaplaceJump in SurfaceTension.hpp)
     bool compressible = false, freeSurface = false, collision = false;
     PressureGradientScheme pressureGradient;
