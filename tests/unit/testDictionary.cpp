@@ -38,6 +38,12 @@ TEST_CASE("a valid case reads, with its defaults", "[unit][dictionary]") {
     CHECK(s.schemes.reLaplacian == 3.1);
     CHECK(s.solution.tolerance == 1e-10);
     CHECK(s.generate.boundary[0][0] == BoundaryType::noSlip);
+    CHECK(s.schemes.viscosityPressurePredictor);
+    // the implicit viscous solve: the pressure's defaults, but a diagonal preconditioner (CaseSettings.cpp)
+    const SolutionSettings v = readSolution(c.dir(), "viscosity");
+    CHECK(v.preconditioner == "diagonal");
+    CHECK(v.solver == "CG");
+    CHECK(readSolution(c.dir()).preconditioner == "incompleteCholesky");
 }
 
 TEST_CASE("phases keep their document order", "[unit][dictionary]") {
