@@ -87,8 +87,9 @@ add_test(NAME bubbleSwarm2D COMMAND ${run} bubbleSwarm2D 0.25e-3 system/controlD
 add_test(NAME taylorGreen2D COMMAND ${run} taylorGreen2D 0.02 system/controlDict:endTime=1.0 --
          "effective_viscosity.rel_error<=1.0" "amplitude_end.rel_error<=0.30" "particles_left_box<=0")
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D taylorGreen2D PROPERTIES LABELS validation TIMEOUT 900)
-# The 3D droplet takes 569 s on a quiet 2-core machine, more with another run beside it.
-set_tests_properties(squareDroplet3D PROPERTIES TIMEOUT 1500)
+# The 3D droplet takes 569 s on a quiet 2-core machine, more with another run beside it. The 2D bubble takes
+# 193 s on one quiet thread, but 900 s were not enough with three other runs on the machine (session 14).
+set_tests_properties(squareDroplet3D risingBubble2D PROPERTIES TIMEOUT 1500)
 
 # Stiff settings (label "stability"; ./Alltest runs them, ./Alltest --stability only them): each run
 # must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's
