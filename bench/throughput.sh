@@ -4,18 +4,21 @@
 # compressible) of diameter 0.5 in a closed unit cube, STEPS steps of a fixed dt = 1e-5 s (below every limit, so
 # that every run takes the same steps). Writes particle-steps per second, the share of time per part of the step
 # (neighbour search, forces, PPE assembly, PPE solve, output) and the mean PPE iterations, as CSV and a log-log PNG.
-#   bench/throughput.sh [BACKENDS="cpu"] [COUNTS="1e5 3e5"] [STEPS=10] [OUT=bench/results/throughput.csv]
+# Each backend and count runs REPEATS times from the same generated case; the row kept is the run of median wall
+# time (the solver's wall time covers the time loop only, not the set-up's rest-pressure solve), with the spread of
+# the repeats as wall_time_min_s and wall_time_max_s: on a shared machine single runs of a few steps vary by 30 %.
+#   bench/throughput.sh [BACKENDS="cpu"] [COUNTS="1e5 3e5"] [STEPS=10] [OUT=bench/results/throughput.csv] [REPEATS=3]
 # e.g. on a GPU machine: bench/throughput.sh "cuda cpu" "1e5 3e5 1e6 2e6 4e6"
 # Not part of ctest: benchmarks are not tests. Needs a build (./Alltest or ./Allrun).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 backends="${1:-cpu}"; counts="${2:-1e5 3e5}"; steps="${3:-10}"
-out="${4:-$root/bench/results/throughput.csv}"
+out="${4:-$root/bench/results/throughput.csv}"; repeats="${5:-3}"
 . "$root/etc/bashrc"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$(dirname "$out")"
-echo "backend,target_particles,spacing,particles,fluid_particles,steps,wall_time_s,particle_steps_per_s,neighbour_search,forces,ppe_assembly,ppe_solve,output,ppe_iterations_mean" > "$out"
+echo "backend,target_particles,spacing,particles,fluid_particles,steps,wall_time_s,particle_steps_per_s,neighbour_search,forces,ppe_assembly,ppe_solve,output,ppe_iterations_mean,repeats,wall_time_min_s,wall_time_max_s" > "$out"
 for count in $counts; do
   spacing=$(python3 -c "print(f'{1.0 / float($count) ** (1 / 3):.5g}')")
   c="$work/case_$count"
@@ -39,23 +42,33 @@ DICT
   cp "$root/caseTemplates/risingBubble2D/system/mpsSchemes" "$root/caseTemplates/risingBubble2D/system/mpsSolution" "$c/system/"
   mmpsGenerate -case "$c" > "$c/log.mmpsGenerate"
   for backend in $backends; do
-    r="$c.$backend"
-    rm -rf "$r"; cp -r "$c" "$r"
     end=$(python3 -c "print($steps * 1e-5)")
-    cat > "$r/system/controlDict" <<DICT
+    rows=()
+    for ((k = 1; k <= repeats; k++)); do
+      r="$c.$backend.$k"
+      rm -rf "$r"; cp -r "$c" "$r"
+      cat > "$r/system/controlDict" <<DICT
 endTime: $end
 deltaT: 1.0e-5
 writeInterval: $end
 backend: $backend
 DICT
-    if ! mmpsSolver -case "$r" > "$r/log.mmpsSolver" 2>&1; then
-      echo "$backend, $count particles: the run failed: $(tail -n 1 "$r/log.mmpsSolver")" >&2
-      continue
-    fi
-    IFS=, read -r particles fluid nsteps wall rate ns fo pa ps op < <(tail -n 1 "$r/postProcessing/solverPerformance.csv")
-    iters=$(awk -F, 'NR > 1 {s += $4; n++} END {printf "%.1f", n ? s / n : 0}' "$r/postProcessing/stability.csv")
-    echo "$backend,$count,$spacing,$particles,$fluid,$nsteps,$wall,$rate,$ns,$fo,$pa,$ps,$op,$iters" >> "$out"
-    echo "$backend: $particles particles, $(printf '%.3g' "$rate") particle-steps/s, PPE $iters iterations"
+      if ! mmpsSolver -case "$r" > "$r/log.mmpsSolver" 2>&1; then
+        echo "$backend, $count particles: the run failed: $(tail -n 1 "$r/log.mmpsSolver")" >&2
+        continue 2
+      fi
+      IFS=, read -r particles fluid nsteps wall rate ns fo pa ps op < <(tail -n 1 "$r/postProcessing/solverPerformance.csv")
+      iters=$(awk -F, 'NR > 1 {s += $4; n++} END {printf "%.1f", n ? s / n : 0}' "$r/postProcessing/stability.csv")
+      rows+=("$wall,$backend,$count,$spacing,$particles,$fluid,$nsteps,$wall,$rate,$ns,$fo,$pa,$ps,$op,$iters")
+      rm -rf "$r"
+    done
+    # The run of median wall time, and the fastest and slowest of the repeats.
+    sorted=$(printf '%s\n' "${rows[@]}" | sort -t, -k1,1 -g)
+    median=$(sed -n "$(( (repeats + 1) / 2 ))p" <<< "$sorted")
+    lo=$(head -n 1 <<< "$sorted" | cut -d, -f1); hi=$(tail -n 1 <<< "$sorted" | cut -d, -f1)
+    echo "${median#*,},$repeats,$lo,$hi" >> "$out"
+    IFS=, read -r _ _ _ _ particles _ _ wall rate _ _ _ _ _ iters <<< "$median"
+    echo "$backend: $particles particles, $(printf '%.3g' "$rate") particle-steps/s (median of $repeats: $wall s, $lo-$hi s), PPE $iters iterations"
   done
 done
 python3 - "$out" <<'PY'
