@@ -59,15 +59,15 @@ DICT
       fi
       IFS=, read -r particles fluid nsteps wall rate ns fo pa ps op < <(tail -n 1 "$r/postProcessing/solverPerformance.csv")
       iters=$(awk -F, 'NR > 1 {s += $4; n++} END {printf "%.1f", n ? s / n : 0}' "$r/postProcessing/stability.csv")
-      rows+=("$wall,$backend,$count,$spacing,$particles,$fluid,$nsteps,$wall,$rate,$ns,$fo,$pa,$ps,$op,$iters")
+      rows+=("$backend,$count,$spacing,$particles,$fluid,$nsteps,$wall,$rate,$ns,$fo,$pa,$ps,$op,$iters")
       rm -rf "$r"
     done
-    # The run of median wall time, and the fastest and slowest of the repeats.
-    sorted=$(printf '%s\n' "${rows[@]}" | sort -t, -k1,1 -g)
+    # The run of median wall time (column 7), and the fastest and slowest of the repeats.
+    sorted=$(printf '%s\n' "${rows[@]}" | sort -t, -k7,7 -g)
     median=$(sed -n "$(( (repeats + 1) / 2 ))p" <<< "$sorted")
-    lo=$(head -n 1 <<< "$sorted" | cut -d, -f1); hi=$(tail -n 1 <<< "$sorted" | cut -d, -f1)
-    echo "${median#*,},$repeats,$lo,$hi" >> "$out"
-    IFS=, read -r _ _ _ _ particles _ _ wall rate _ _ _ _ _ iters <<< "$median"
+    lo=$(head -n 1 <<< "$sorted" | cut -d, -f7); hi=$(tail -n 1 <<< "$sorted" | cut -d, -f7)
+    echo "$median,$repeats,$lo,$hi" >> "$out"
+    IFS=, read -r _ _ _ particles _ _ wall rate _ _ _ _ _ iters <<< "$median"
     echo "$backend: $particles particles, $(printf '%.3g' "$rate") particle-steps/s (median of $repeats: $wall s, $lo-$hi s), PPE $iters iterations"
   done
 done
