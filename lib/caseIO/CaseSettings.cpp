@@ -100,8 +100,8 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
-    d.allowKeys({"reGradient", "reLaplacian", "gamma", "freeSurface", "pressureGradient", "collision", "densitySmoothing",
-                 "surfaceTension", "compressibility", "viscosity", "particleShifting"});
+    d.allowKeys({"reGradient", "reLaplacian", "gamma", "densityRelaxationTime", "freeSurface", "pressureGradient",
+                 "collision", "densitySmoothing", "surfaceTension", "compressibility", "viscosity", "particleShifting"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -109,8 +109,16 @@ SchemeSettings readSchemes(const std::string& caseDir) {
         const double v = std::string(k) == "reGradient" ? s.reGradient : s.reLaplacian;
         if (v < 1.5 || v > 6.0) d.at(k).fail("expected a radius between 1.5 and 6 particle spacings");
     }
-    s.gamma = d.get("gamma", s.gamma);
-    if (!(s.gamma >= 0 && s.gamma <= 1)) d.at("gamma").fail("expected a number in [0, 1]");
+    if (d.has("densityRelaxationTime")) {
+        if (d.has("gamma"))
+            d.at("densityRelaxationTime").fail("either gamma or densityRelaxationTime, not both: densityRelaxationTime sets "
+                                               "gamma = dt / densityRelaxationTime in every step; remove one of them");
+        s.densityRelaxationTime = d.at("densityRelaxationTime").asDouble();
+        if (!(s.densityRelaxationTime > 0)) d.at("densityRelaxationTime").fail("expected a time in seconds > 0");
+    } else {
+        s.gamma = d.get("gamma", s.gamma);
+        if (!(s.gamma >= 0 && s.gamma <= 1)) d.at("gamma").fail("expected a number in [0, 1]");
+    }
 
     const DictEntry fsRoot = d.optionalMap("freeSurface");
     fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});

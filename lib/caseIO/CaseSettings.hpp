@@ -1,6 +1,7 @@
 // The settings of a case, read and checked from its five dictionaries.
 // Each struct documents its keys; the README's dictionary reference lists the same keys and defaults.
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -49,11 +50,23 @@ struct ControlSettings {
     std::vector<std::string> writeFields;
 };
 
+// The gamma of Eq. (10) in a step of length dt: the given gamma, or dt / relaxationTime (at most 1) when a
+// relaxation time is given (mpsSchemes densityRelaxationTime).
+inline double mixedSourceGamma(double gamma, double relaxationTime, double dt) {
+    return relaxationTime > 0 ? std::min(1.0, dt / relaxationTime) : gamma;
+}
+
 // system/mpsSchemes
 struct SchemeSettings {
     double reGradient = 2.1;   // r_e / l0 of number density, gradient and divergence (Eqs. 5, 6)
     double reLaplacian = 3.1;  // r_e / l0 of the Laplacian (Eqs. 4, 7, 13)
     double gamma = 0.01;       // blending of the mixed PPE source term, Eq. (10)
+    // s; > 0 replaces gamma by dt / densityRelaxationTime (at most 1) in every step. Why: Eq. (10) takes back gamma of
+    // the number-density error per step, so a fixed gamma relaxes it with the time constant dt / gamma and the model
+    // changes with the time step (README "The method as implemented").
+    double densityRelaxationTime = 0;
+    // The gamma of Eq. (10) in a step of length dt.
+    double gammaAt(double dt) const { return mixedSourceGamma(gamma, densityRelaxationTime, dt); }
     // Free-surface detection, documented in freeSurface.hpp
     double surfaceDensityRatio = 0.97;
     double surfaceNeighbourRatio = 0.85;

@@ -56,7 +56,13 @@ std::string ActiveModels::describe() const {
     add(viscosity && implicitViscosity && !pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
     add(pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler with the previous "
                            "step's pressure acceleration)");
-    s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13)";
+    s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13";
+    if (densityRelaxationTime > 0) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, ", gamma = dt / %g s in every step: densityRelaxationTime", densityRelaxationTime);
+        s += buf;
+    }
+    s += ")";
     add(compressible && !compressiblePaper, "compressible term (Eq. 11, mixed form)");
     add(compressible && compressiblePaper, "compressible term (Eq. 11, the paper's form)");
     add(restPressure, "compressible phases unstressed in the initial equilibrium (restState)");
@@ -130,6 +136,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     for (std::size_t k = 0; k < phasePresent.size(); ++k)
         if (phasePresent[k] && s_.physics.phases[k].compressible) models_.compressible = true;
     models_.compressiblePaper = s_.schemes.compressibleTerm == "paper";
+    models_.densityRelaxationTime = s_.schemes.densityRelaxationTime;
     if (!models_.freeSurface && !models_.compressible)
         throw InputError("constant/physicalProperties", "phases", 0,
                          "the incompressible fluid fills the closed box, so its pressure level is undefined; "
@@ -219,8 +226,9 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
     d.pressureGradient = models_.pressureGradient, d.collision = models_.collision;
     d.particleShifting = models_.particleShifting, d.shifting = shifting_;
-    d.gamma = s_.schemes.gamma, d.densitySelfWeight = s_.schemes.densitySelfWeight;
-    d.compressibleMemory = compressibleMemory();
+    d.gamma = s_.schemes.gamma, d.densityRelaxationTime = s_.schemes.densityRelaxationTime;
+    d.densitySelfWeight = s_.schemes.densitySelfWeight;
+    d.mixedCompressibleTerm = s_.schemes.compressibleTerm == "mixed";
     d.surfaceCriterion = surfaceCriterion_, d.collisionParameters = collision_;
     d.table = surfaceTension_, d.surface = surfaceParameters_;
     for (const Phase& ph : s_.physics.phases) {
@@ -344,10 +352,10 @@ PressureGradientScheme SemiImplicitSolver<D>::gradientScheme() const {
 // has the target n0 (1 + P^{n+1}/(rho C_s^2)). Together: (P^{n+1} - (1 - gamma) P^n)/(rho C_s^2 dt^2). The
 // paper's P^{n+1} alone is the gamma = 1 limit: with gamma = 0.01 a steady pressure P then compresses the phase
 // to P/(gamma rho C_s^2), 100 times its equation of state (a bubble under 0.2 m of water: -15 % in 0.1 s).
-// Returns the factor of P^n: 1 - gamma for "mixed", 0 for "paper".
+// Returns the factor of P^n in a step of length dt: 1 - gamma for "mixed", 0 for "paper".
 template <int D>
-double SemiImplicitSolver<D>::compressibleMemory() const {
-    return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gamma : 0.0;
+double SemiImplicitSolver<D>::compressibleMemory(double dt) const {
+    return s_.schemes.compressibleTerm == "mixed" ? 1.0 - s_.schemes.gammaAt(dt) : 0.0;
 }
 
 // PPE, Eqs. (10), (11) and (13) on the particles of v (velocities u*): number density n*, free surface, source
@@ -643,7 +651,7 @@ void SemiImplicitSolver<D>::advance(double dt) {
 
     {
         ScopedTimer t(timers_.ppeAssembly);
-        assemblePressureEquation(view(uStar_), dt, s_.schemes.gamma, compressibleMemory(), models_.acousticDamping,
+        assemblePressureEquation(view(uStar_), dt, s_.schemes.gammaAt(dt), compressibleMemory(dt), models_.acousticDamping,
                                  models_.laplaceJump);
     }
     {

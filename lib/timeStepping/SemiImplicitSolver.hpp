@@ -39,6 +39,7 @@ struct ActiveModels {
     bool laplaceJump = false;      // surfaceTension.model: pressureJump (the jump in Eqs. 12-13 replaces Eq. 14)
     bool compressible = false;     // a compressible phase is present (Eq. 11)
     bool compressiblePaper = false; // compressibility.term: paper
+    double densityRelaxationTime = 0; // mpsSchemes densityRelaxationTime: gamma of Eq. (10) = dt / it per step
     bool restPressure = false;      // compressibility.restState: equilibrium
     bool acousticDamping = false;   // compressibility.acousticDamping > 0
     std::string describe() const;
@@ -80,7 +81,7 @@ public:
 
 private:
     ParticleView<D> view(const std::vector<Vec<D>>& velocity) const;
-    double compressibleMemory() const;
+    double compressibleMemory(double dt) const;
     void assemblePressureEquation(const ParticleView<D>& v, double dt, double gamma, double memory, bool damping,
                                   bool laplaceJump);
     PressureGradientScheme gradientScheme() const;  // models_.pressureGradient with this step's Laplace jump

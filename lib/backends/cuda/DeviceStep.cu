@@ -527,7 +527,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
     t0 = Clock::now();
     {
         const ParticleView<D> v = m.view(m.uStar.data());
-        const double gamma = s.gamma;
+        const double gamma = mixedSourceGamma(s.gamma, s.densityRelaxationTime, dt);
         const bool detect = s.freeSurface;
         const FreeSurfaceCriterion fs = s.surfaceCriterion;
         double *nd = m.numberDensity.data(), *src = m.source.data(), *diag = m.diagonal.data();
@@ -535,7 +535,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         char* in = m.inSystem.data();
         const bool compressible = s.compressible;
         const double* cs = m.soundSpeed.data();
-        const double memory = s.compressibleMemory;
+        const double memory = s.mixedCompressibleTerm ? 1.0 - gamma : 0.0;  // as SemiImplicitSolver::compressibleMemory
         const double* rest = m.restPressure.size() ? m.restPressure.data() : nullptr;
         const double* tb = s.acousticDamping ? m.dampingTime.data() : nullptr;
         const LaplaceJump jump = m.laplaceJump();

@@ -36,7 +36,8 @@ struct DeviceStepSetup {
     bool particleShifting = false;
     ShiftingParameters shifting;
     double gamma = 0, densitySelfWeight = 0;
-    double compressibleMemory = 0;  // factor of P^n in the compressible term (SemiImplicitSolver::compressibleMemory)
+    double densityRelaxationTime = 0;  // > 0: gamma = dt / densityRelaxationTime per step (SchemeSettings::gammaAt)
+    bool mixedCompressibleTerm = false;  // P^n carries 1 - gamma in the compressible term (SemiImplicitSolver::compressibleMemory)
     FreeSurfaceCriterion surfaceCriterion;
     CollisionParameters collisionParameters;
     SurfaceTensionTable table;
