@@ -40,7 +40,9 @@ add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.04 system/control
 # the skirt's filaments break off and the contour loses them). On the exact lattice: +0.9 %, +4.4 %, -0.8 %, 4.3 %,
 # 3.4 %; without the damping (densityVariation 5e-4, 1e-4): +0.2, +1.2 %; +4.2, +4.9 %; -1.8, +1.1 %; 4.4, 4.5 %;
 # 3.7, 2.3 %. With the IC0 preconditioner (the default since 2026-12-18; 310 s on 2 threads in a CI run): +1.6 %,
-# +3.7 % (at +3.4 %), +3.2 %, 4.2 %, 3.2 %. The limits leave room for the particle noise of the rise velocity, which
+# +3.7 % (at +3.4 %), +3.2 %, 4.2 %, 3.2 %. With densityRelaxationTime 0.04 s (the template since 2026-12-18; gamma
+# 0.0156 at this spacing's dt = 6.25e-4 instead of 0.01; 428 s on one thread beside other runs): +1.1 %, +3.3 % (at
+# +16 %), +0.9 %, 4.9 %, 1.2 %. The limits leave room for the particle noise of the rise velocity, which
 # moves the peaks by a few per cent from one setting to the next: y_c(3) 2 %, v_max1 8 %, v_max2 6 %, L1 6 %,
 # area 5 % (with the gas alone compressible the area fell 12.6 %). The time of v_max1 is not checked: the first
 # peak is a plateau from t = 0.7 to 1.0 and the noise picks its time (measured +3.4 %, and +35, +33, +27 % on the

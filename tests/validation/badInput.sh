@@ -89,6 +89,7 @@ expect mmpsSolver unknownPreconditioner system/mpsSolution pressure/precondition
 expect mmpsSolver unknownOrdering system/mpsSolution - 'pressure: {ordering: RCM}\n' "key 'pressure.ordering'"
 expect mmpsSolver orderingWithoutFactor system/mpsSolution - 'pressure: {preconditioner: diagonal, ordering: AMD}\n' "applies to the incompleteCholesky preconditioner"
 expect mmpsSolver negativeGamma system/mpsSchemes gamma -0.1 "key 'gamma'"
+expect mmpsSolver gammaAndRelaxationTime system/mpsSchemes - 'gamma: 0.01\ndensityRelaxationTime: 0.1\n' "either gamma or densityRelaxationTime, not both"
 expect mmpsSolver zeroRadius system/mpsSchemes reGradient 0 "key 'reGradient'"
 expect mmpsSolver collisionNotBool system/mpsSchemes collision/enabled perhaps "key 'collision.enabled'"
 expect mmpsSolver pressurePredictorNotBool system/mpsSchemes viscosity "viscosity: {scheme: implicit, pressurePredictor: sometimes}" "key 'viscosity.pressurePredictor'"
