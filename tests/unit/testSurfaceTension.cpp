@@ -196,3 +196,56 @@ TEST_CASE("Laplace jump: a drop at rest with its jump in the pressure feels no f
     CHECK(worstPaper > 0.1);
     CHECK(worstRow < 1e-12);
 }
+
+// The CSF force of Eq. (14) on a perturbed flat interface (density ratio 10), seen as the stiffness of a capillary
+// wave: the particles displaced by delta phi, phi = (+-sin kx, cos kx) e^{-k|y|} (the divergence-free potential-flow
+// mode), give omega^2 = -sum rho_i a_i.phi_i / (delta sum rho_i |phi_i|^2), against sigma k^3 / (rho_l + rho_g).
+// Long waves restore as in the continuum (measured 0.91 at 24 l0, 0.86 at 48 l0); short ones much less, as the
+// Gaussian smoothing of Eq. (16) and the fits of Eqs. (17)-(19) filter them (0.22 at 8 l0, 0.007 at 4 l0), and the
+// particle zigzag (2 l0) has no restoring force at all. So the explicit force's stable step, 2 / omega, is 50-400
+// times the capillary limit on the lattice (README "Status": what breaks bubbles up is not this linear wave).
+namespace {
+double capillaryStiffnessRatio(double wavelength) {
+    const double sigma = 24.5, rhoL = 1000, rhoG = 100, delta = 1e-3 * l0;
+    const int m = 48;
+    const double k = 2 * M_PI / (wavelength * l0), y0 = (m / 2 - 0.5) * l0;
+    Lattice<2> lat(m, l0, 3.1 * l0, 0.0);
+    std::vector<Vec<2>> phi(lat.x.size());
+    for (std::size_t i = 0; i < lat.x.size(); ++i) {
+        const double x = lat.x[i][0], y = lat.x[i][1] - y0, e = std::exp(-k * std::abs(y));
+        lat.phase[i] = y > 0 ? 1 : 0, lat.rho[i] = y > 0 ? rhoG : rhoL;
+        phi[i] = Vec<2>{{(y > 0 ? 1 : -1) * std::sin(k * x) * e, std::cos(k * x) * e}};
+        lat.x[i] += phi[i] * delta;
+    }
+    lat.refresh();
+    SurfaceTensionTable table;
+    table.phases = 2, table.sigma[1] = table.sigma[2] = sigma;
+    const SurfaceTensionParameters sp{3.1 * l0, 3.1 * l0, 3.1 * l0, latticeConstants(2, l0, 3.1 * l0).n0, 1e-3 / l0};
+    CurvatureField<2> field;
+    computeCurvature(lat.view, table, sp, field, cpuForEach);
+    double num = 0, den = 0;
+    for (int i = 0; i < lat.view.n; ++i) {
+        if (lat.x[i][0] < 8 * l0 || lat.x[i][0] > (m - 9) * l0) continue;  // away from the lattice's ends
+        const Vec<2> a = field.transition[i]
+                             ? surfaceTensionAcceleration(i, lat.view, lat.rho.data(), field.kappa[i], table, sp)
+                             : Vec<2>::zero();
+        num += lat.rho[i] * dot(a, phi[i]), den += lat.rho[i] * dot(phi[i], phi[i]);
+    }
+    return -num / (delta * den) / (sigma * k * k * k / (rhoL + rhoG));
+}
+} // namespace
+
+TEST_CASE("CSF restores a capillary wave: long waves as in the continuum, short ones filtered", "[unit][surfaceTension]") {
+    const double r48 = capillaryStiffnessRatio(48), r24 = capillaryStiffnessRatio(24), r8 = capillaryStiffnessRatio(8);
+    const double r4 = capillaryStiffnessRatio(4);
+    const double zigzag = capillaryStiffnessRatio(2);
+    INFO("omega^2 / (sigma k^3 / (rho_l + rho_g)) at 48, 24, 8, 4, 2 l0: " << r48 << ", " << r24 << ", " << r8 << ", " << r4
+         << ", " << zigzag);
+    CHECK(r48 == Approx(1.0).margin(0.2));
+    CHECK(r24 == Approx(1.0).margin(0.2));
+    CHECK(r8 > 0);  // restoring, never amplifying
+    CHECK(r8 < r24);
+    CHECK(r4 > 0);
+    CHECK(r4 < r8);
+    CHECK(std::abs(zigzag) < 1e-6);  // zero to roundoff: no first-order response to the alternating displacements
+}
