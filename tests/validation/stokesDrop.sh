@@ -7,7 +7,9 @@
 #  2  density ratio 10 (mu 300, drop rho 100), implicit at dt = 2e-3: within 8 % of the Stokes reference
 #     (U = 0.005605 drho / mu). Measured +5.9 %; without the predictor +17.4 %. What is left is the step's time
 #     error at the deltaT cap (the explicit scheme, at its viscous limit of 8e-5, gives -4.5 %, and so does the
-#     implicit one at that dt: -4.7 %); the limit is a guard against the splitting error's return.
+#     implicit one at that dt: -4.7 %); the limit is a guard against the splitting error's return. These numbers are
+#     from gamma = 0.01; with the template's densityRelaxationTime 0.04 s (gamma 0.05 at dt = 2e-3, 2026-12-18):
+#     0.9 implicit and explicit the same to 6 digits (0.00621839), ratio 10 +5.2 %.
 #   stokesDrop.sh SOURCE_ROOT WORK_DIR
 set -uo pipefail
 root="$1"; work="$2/stokesDrop"
