@@ -168,3 +168,18 @@ TEST_CASE("bubbleLattice regions: reproducible, inside the lattice box, never cl
     }
     CHECK(differs);  // another seed, other bubbles
 }
+
+TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other; the time is positive", "[unit][dictionary]") {
+    const std::string schemes = "system/mpsSchemes";
+    const std::string both = errorOf(schemes, "gamma: 0.01\ndensityRelaxationTime: 0.1\n");
+    CHECK(contains(both, "system/mpsSchemes: key 'densityRelaxationTime' (line 2)"));
+    CHECK(contains(both, "not both"));
+    CHECK(contains(errorOf(schemes, "densityRelaxationTime: 0\n"), "expected a time in seconds > 0"));
+    CHECK(errorOf(schemes, "densityRelaxationTime: 0.1\n").empty());
+    auto files = mmps::test::damBreakDictionaries();
+    files[schemes] = "densityRelaxationTime: 0.05\n";
+    CaseFixture c(files);
+    const SchemeSettings s = readCase(c.dir()).schemes;
+    CHECK(s.gammaAt(1e-3) == Approx(0.02));
+    CHECK(s.gammaAt(0.1) == 1.0);
+}

@@ -4,7 +4,6 @@
 // in every step) with tau whatever the step.
 #include "CaseFixture.hpp"
 #include "caseIO/CaseSettings.hpp"
-#include "core/Error.hpp"
 #include "preprocessing/ParticleGenerator.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
@@ -78,29 +77,4 @@ TEST_CASE("mixed source: the density error relaxes as dt / gamma, or with densit
     // Bounds: tau' between 0.6 and 1 tau.
     CHECK(tauFine > std::exp(-0.06 / 0.06));
     CHECK(tauFine < std::exp(-0.06 / 0.1));
-}
-
-TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other; the time is positive", "[unit][dictionary]") {
-    auto errorOf = [](const std::string& schemes) -> std::string {
-        auto files = mmps::test::damBreakDictionaries();
-        files["system/mpsSchemes"] = schemes;
-        CaseFixture c(files);
-        try {
-            (void)readCase(c.dir());
-        } catch (const InputError& e) {
-            return e.what();
-        }
-        return "";
-    };
-    const std::string both = errorOf("gamma: 0.01\ndensityRelaxationTime: 0.1\n");
-    CHECK(both.find("system/mpsSchemes: key 'densityRelaxationTime' (line 2)") != std::string::npos);
-    CHECK(both.find("not both") != std::string::npos);
-    CHECK(errorOf("densityRelaxationTime: 0\n").find("expected a time in seconds > 0") != std::string::npos);
-    CHECK(errorOf("densityRelaxationTime: 0.1\n").empty());
-    auto files = mmps::test::damBreakDictionaries();
-    files["system/mpsSchemes"] = "densityRelaxationTime: 0.05\n";
-    CaseFixture c(files);
-    const SchemeSettings s = readCase(c.dir()).schemes;
-    CHECK(s.gammaAt(1e-3) == Approx(0.02));
-    CHECK(s.gammaAt(0.1) == 1.0);
 }
