@@ -84,6 +84,88 @@ void measureContour2D(vtkPolyData* lines, double h, double& area, double& perime
     }
 }
 
+
+// phi of the header on the grid nodes, scattered from the particles: each fluid particle adds its Gaussian to the
+// nodes within r_s of it. The Gaussian factorises, exp(-9 r^2/r_s^2) = prod_k exp(-9 d_k^2/r_s^2), so a particle
+// costs D (2 r_s/h + 1) exponentials instead of one per node within reach (the gather over the nodes' neighbours
+// spent 8 % of a risingBubble3D step and a quarter of its coarse ctest's in exp and the neighbour search). The
+// layers of nodes along the last axis are filled independently (in parallel) from the particles within r_s of them.
+template <int D>
+void samplePhaseField(const ParticleSet<D>& ps, const std::vector<int>& fluid, const std::vector<int>& clusterOf,
+                      int cluster, const double* origin, const int* dims, double h, double rs, double* phi) {
+    constexpr int A = D - 1;  // layer axis
+    const double rs2 = rs * rs, decay = -9.0 / rs2;
+    const int reach = int(std::ceil(rs / h)) + 1;  // nodes per side within r_s, a bound
+    // Particles within r_s of the grid, sorted along the layer axis, with their nodes' index range and 1D factors.
+    std::vector<int> near;
+    for (int i : fluid) {
+        bool in = true;
+        for (int k = 0; k < D && in; ++k)
+            in = ps.position[i][k] > origin[k] - rs && ps.position[i][k] < origin[k] + (dims[k] - 1) * h + rs;
+        if (in) near.push_back(i);
+    }
+    std::sort(near.begin(), near.end(), [&](int a, int b) { return ps.position[a][A] < ps.position[b][A]; });
+    const int m = int(near.size()), width = 2 * reach + 1;
+    std::vector<int> first(std::size_t(m) * D), count(std::size_t(m) * D);
+    std::vector<double> dist2(std::size_t(m) * D * width), weight(std::size_t(m) * D * width);
+    std::vector<double> along(m);
+#pragma omp parallel for schedule(static)
+    for (int q = 0; q < m; ++q) {
+        const Vec<D>& x = ps.position[near[q]];
+        along[q] = x[A];
+        for (int k = 0; k < D; ++k) {
+            const int lo = std::max(0, int(std::ceil((x[k] - rs - origin[k]) / h)));
+            const int hi = std::min(dims[k] - 1, int(std::floor((x[k] + rs - origin[k]) / h)));
+            const std::size_t q0 = (std::size_t(q) * D + k) * width;
+            first[std::size_t(q) * D + k] = lo;
+            count[std::size_t(q) * D + k] = std::max(0, std::min(hi - lo + 1, width));
+            for (int a = 0; a < count[std::size_t(q) * D + k]; ++a) {
+                const double d = origin[k] + (lo + a) * h - x[k];
+                dist2[q0 + a] = d * d, weight[q0 + a] = std::exp(decay * d * d);
+            }
+        }
+    }
+    const int layer = D == 2 ? dims[0] : dims[0] * dims[1];
+#pragma omp parallel
+    {
+        std::vector<double> num(static_cast<std::size_t>(layer)), den(static_cast<std::size_t>(layer));
+#pragma omp for schedule(dynamic, 1)
+        for (int l = 0; l < dims[A]; ++l) {
+            std::fill(num.begin(), num.end(), 0.0), std::fill(den.begin(), den.end(), 0.0);
+            const double z = origin[A] + l * h;
+            const int begin = int(std::lower_bound(along.begin(), along.end(), z - rs) - along.begin());
+            for (int q = begin; q < m && along[q] < z + rs; ++q) {
+                const std::size_t qa = std::size_t(q) * D + A;
+                const int a = l - first[qa];
+                if (a < 0 || a >= count[qa]) continue;
+                const double dA2 = dist2[qa * width + a], wA = weight[qa * width + a];
+                const bool inCluster = clusterOf[near[q]] == cluster;
+                const std::size_t q0 = std::size_t(q) * D * width;
+                auto addRow = [&](int rowStart, double d2, double w) {  // nodes along axis 0
+                    const int x0 = first[std::size_t(q) * D];
+                    for (int b = 0; b < count[std::size_t(q) * D]; ++b) {
+                        if (!(d2 + dist2[q0 + b] < rs2)) continue;
+                        const double wx = w * weight[q0 + b];
+                        den[rowStart + x0 + b] += wx;
+                        if (inCluster) num[rowStart + x0 + b] += wx;
+                    }
+                };
+                if constexpr (D == 2) {
+                    addRow(0, dA2, wA);
+                } else {
+                    const std::size_t q1 = q0 + width;
+                    const int y0 = first[std::size_t(q) * D + 1];
+                    for (int b = 0; b < count[std::size_t(q) * D + 1]; ++b) {
+                        const double d2 = dA2 + dist2[q1 + b];
+                        if (d2 < rs2) addRow((y0 + b) * dims[0], d2, wA * weight[q1 + b]);
+                    }
+                }
+            }
+            for (int k = 0; k < layer; ++k) phi[std::size_t(l) * layer + k] = den[k] > 0 ? num[k] / den[k] : 0.0;
+        }
+    }
+}
+
 } // namespace
 
 template <int D>
@@ -155,23 +237,7 @@ std::vector<Bubble<D>> findBubbles(const ParticleSet<D>& ps, double l0, const Ve
         vtkNew<vtkDoubleArray> phi;
         phi->SetName("phi");
         phi->SetNumberOfTuples(vtkIdType(dims[0]) * dims[1] * dims[2]);
-        const int cluster = int(c);
-#pragma omp parallel for schedule(static) collapse(2)
-        for (int kz = 0; kz < dims[2]; ++kz)
-            for (int ky = 0; ky < dims[1]; ++ky)
-                for (int kx = 0; kx < dims[0]; ++kx) {
-                    const int kk[3] = {kx, ky, kz};
-                    Vec<D> x;
-                    for (int k = 0; k < D; ++k) x[k] = origin[k] + kk[k] * h;
-                    double num = 0, den = 0;
-                    view.forEachNear(ps.position.data(), x, rs, [&](int j, const Vec<D>&, double r) {
-                        if (ps.kind[j] != fluidKind) return;
-                        const double w = std::exp(-9.0 * r * r / (rs * rs));
-                        den += w;
-                        if (clusterOf[j] == cluster) num += w;
-                    });
-                    phi->SetValue((vtkIdType(kz) * dims[1] + ky) * dims[0] + kx, den > 0 ? num / den : 0.0);
-                }
+        samplePhaseField<D>(ps, fluid, clusterOf, int(c), origin, dims, h, rs, phi->GetPointer(0));
         image->GetPointData()->SetScalars(phi);
         vtkNew<vtkContourFilter> contour;
         contour->SetInputData(image);
