@@ -55,39 +55,51 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
         }
     }
     std::size_t pairs = 0;
-    for (const std::vector<Pair>& list : pairs_) pairs += list.size();
+    bool sameSigns = true;  // every image reflects all components alike (no-slip walls, Eq. 23; or no images)
+    for (const std::vector<Pair>& list : pairs_) {
+        pairs += list.size();
+        for (const Pair& q : list)
+            for (int k = 1; k < D; ++k) sameSigns = sameSigns && q.sign[k] == q.sign[0];
+    }
 
     SolveResult worst;  // the largest residual of the D solves, their iterations summed
     std::vector<std::pair<int, double>> offDiagonal;
     std::vector<Eigen::Triplet<double>> entries;
     for (int k = 0; k < D; ++k) {
-        // Rows of component k: the image signs differ between components (free-slip walls), so each has its matrix.
+        // Rows of component k: the image signs differ between components at free-slip walls (Eq. 22), and each
+        // then has its matrix; where they do not, the first component's matrix and factorisation serve them all.
+        const bool newMatrix = k == 0 || !sameSigns;
         entries.clear();
-        entries.reserve(pairs + std::size_t(rows));
+        if (newMatrix) entries.reserve(pairs + std::size_t(rows));
         b_.resize(rows), x_.resize(rows);
         for (int t = 0; t < threads; ++t) {
             std::size_t q = 0;
             const std::vector<Pair>& list = pairs_[t];
             for (int r = firstRow_[t]; r < firstRow_[t + 1]; ++r) {
                 const int i = particle_[r];
-                double diag = p.rho[i] / dt;
-                offDiagonal.clear();
-                for (const std::size_t last = q + pairCount_[r]; q < last; ++q) {
-                    const Pair& pair = list[q];
-                    diag += pair.a;
-                    const double sign = pair.sign[k];
-                    if (pair.column < 0) diag -= sign * pair.a;
-                    else offDiagonal.emplace_back(pair.column, -sign * pair.a);
+                if (newMatrix) {
+                    double diag = p.rho[i] / dt;
+                    offDiagonal.clear();
+                    for (const std::size_t last = q + pairCount_[r]; q < last; ++q) {
+                        const Pair& pair = list[q];
+                        diag += pair.a;
+                        const double sign = pair.sign[k];
+                        if (pair.column < 0) diag -= sign * pair.a;
+                        else offDiagonal.emplace_back(pair.column, -sign * pair.a);
+                    }
+                    entries.emplace_back(r, r, diag);
+                    for (const auto& [col, v] : offDiagonal) entries.emplace_back(r, col, v);
                 }
-                entries.emplace_back(r, r, diag);
-                for (const auto& [col, v] : offDiagonal) entries.emplace_back(r, col, v);
                 b_[r] = p.rho[i] * (p.velocity[i][k] / dt + acceleration[i][k]);
                 x_[r] = p.velocity[i][k];
             }
         }
-        A_.resize(rows, rows);
-        A_.setFromTriplets(entries.begin(), entries.end());  // sums the duplicates of several images of one j
-        const SolveResult res = solver_.solve(A_, b_, x_);
+        if (newMatrix) {
+            A_.resize(rows, rows);
+            A_.setFromTriplets(entries.begin(), entries.end());  // sums the duplicates of several images of one j
+            solver_.compute(A_);
+        }
+        const SolveResult res = solver_.solve(b_, x_);
         const int iterations = worst.iterations + res.iterations;
         if ((worst.converged && !res.converged) || (worst.converged == res.converged && res.residual > worst.residual)) worst = res;
         worst.iterations = iterations;

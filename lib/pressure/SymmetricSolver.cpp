@@ -5,6 +5,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 
+#include <type_traits>
+
 namespace mmps {
 
 struct SymmetricSolver::Methods {
@@ -26,44 +28,59 @@ SymmetricSolver::SymmetricSolver(const SolutionSettings& settings)
 
 SymmetricSolver::~SymmetricSolver() = default;
 
-SolveResult SymmetricSolver::solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+// One switch over the configured method, for compute and solve alike.
+template <class F>
+void SymmetricSolver::withMethod(F&& f) {
+    if (settings_.solver == "CHOLMOD") f(methods_->cholmod);
+    else if (settings_.preconditioner == "incompleteCholesky") {
+        if (settings_.ordering == "AMD") f(methods_->cgIcAmd);
+        else f(methods_->cgIcNatural);
+    } else if (settings_.preconditioner == "IC0") f(methods_->cgIc0);
+    else if (settings_.preconditioner == "diagonal") f(methods_->cgDiagonal);
+    else f(methods_->cgNone);
+}
+
+void SymmetricSolver::compute(const Eigen::SparseMatrix<double>& A) {
+    A_ = &A;
+    withMethod([&](auto& method) {
+        method.compute(A);
+        factorised_ = method.info() == Eigen::Success;
+    });
+}
+
+SolveResult SymmetricSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     SolveResult res;
     const double bnorm = b.norm();
     if (bnorm == 0) {
         x.setZero();
         return res;
     }
-    auto runCg = [&](auto& cg) {
-        cg.setTolerance(settings_.tolerance);
-        cg.setMaxIterations(settings_.maxIter);
-        cg.compute(A);
-        x = cg.solveWithGuess(b, x);
-        res.iterations = int(cg.iterations());
-        res.converged = cg.info() == Eigen::Success;
-    };
     if (settings_.solver == "CHOLMOD") {
-        methods_->cholmod.compute(A);
-        if (methods_->cholmod.info() != Eigen::Success) {
+        if (!factorised_) {
             res.converged = false;
         } else {
             x = methods_->cholmod.solve(b);
             res.iterations = 1;
         }
-    } else if (settings_.preconditioner == "incompleteCholesky") {
-        if (settings_.ordering == "AMD")
-            runCg(methods_->cgIcAmd);
-        else
-            runCg(methods_->cgIcNatural);
-    } else if (settings_.preconditioner == "IC0") {
-        runCg(methods_->cgIc0);
-    } else if (settings_.preconditioner == "diagonal") {
-        runCg(methods_->cgDiagonal);
     } else {
-        runCg(methods_->cgNone);
+        withMethod([&](auto& cg) {
+            if constexpr (!std::is_same_v<std::decay_t<decltype(cg)>, Eigen::CholmodSupernodalLLT<Methods::Matrix, Eigen::Lower>>) {
+                cg.setTolerance(settings_.tolerance);
+                cg.setMaxIterations(settings_.maxIter);
+                x = cg.solveWithGuess(b, x);
+                res.iterations = int(cg.iterations());
+                res.converged = cg.info() == Eigen::Success;
+            }
+        });
     }
-    res.residual = (b - A * x).norm() / bnorm;
+    res.residual = (b - *A_ * x).norm() / bnorm;
     if (!(res.residual <= settings_.tolerance * 10)) res.converged = false;
     return res;
+}
+
+SolveResult SymmetricSolver::solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    compute(A);
+    return solve(b, x);
 }
 
 } // namespace mmps

@@ -19,14 +19,22 @@ class SymmetricSolver {
 public:
     explicit SymmetricSolver(const SolutionSettings& settings);
     ~SymmetricSolver();
-    // Solves from the guess in x and leaves the solution there. b = 0 gives x = 0.
+    // Factorises A (the preconditioner, or CHOLMOD's factor) for the solves that follow; A must outlive them.
+    void compute(const Eigen::SparseMatrix<double>& A);
+    // Solves A x = b with the last computed A, from the guess in x, and leaves the solution there. b = 0 gives x = 0.
+    SolveResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+    // compute(A), then solve(b, x).
     SolveResult solve(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
     const SolutionSettings& settings() const { return settings_; }
 
 private:
     struct Methods;
+    template <class F>
+    void withMethod(F&& f);
     SolutionSettings settings_;
     std::unique_ptr<Methods> methods_;
+    const Eigen::SparseMatrix<double>* A_ = nullptr;  // the last computed matrix
+    bool factorised_ = false;                        // CHOLMOD's factorisation succeeded
 };
 
 } // namespace mmps

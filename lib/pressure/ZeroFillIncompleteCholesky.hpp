@@ -30,11 +30,15 @@ public:
     ZeroFillIncompleteCholesky& analyzePattern(const MatrixType&) { return *this; }
 
     // Row i of L from column i of the symmetric column-major matrix: its entries above the diagonal are a_ij, j < i.
+    // The sum over k < j of l_ik l_jk runs over row j of L against row i held in a dense work vector (zero where
+    // row i has no entry), with no search and no branch: row j's columns are all below j, where row i's entries
+    // are final. The products with zeros leave the sum unchanged, so it equals the sparse merge exactly.
     template <typename MatrixType>
     ZeroFillIncompleteCholesky& factorize(const MatrixType& A) {
         const int n = int(A.rows());
         start_.assign(std::size_t(n) + 1, 0);
         column_.clear(), value_.clear();
+        work_.assign(std::size_t(n), 0.0);
         for (int i = 0; i < n; ++i) {
             double aii = 0;
             for (typename MatrixType::InnerIterator it(A, i); it; ++it) {
@@ -49,18 +53,14 @@ public:
             for (int k = rowStart; k < rowEnd; ++k) {
                 const int j = column_[std::size_t(k)];
                 double s = value_[std::size_t(k)];
-                // sparse dot product of row i (entries before k) with row j (off-diagonal entries)
-                int a = rowStart, b = start_[std::size_t(j)];
                 const int bEnd = diagonal_(j);
-                while (a < k && b < bEnd) {
-                    const int ca = column_[std::size_t(a)], cb = column_[std::size_t(b)];
-                    if (ca == cb) s -= value_[std::size_t(a)] * value_[std::size_t(b)], ++a, ++b;
-                    else if (ca < cb) ++a;
-                    else ++b;
-                }
-                value_[std::size_t(k)] = s / value_[std::size_t(bEnd)];
-                sum2 += value_[std::size_t(k)] * value_[std::size_t(k)];
+                for (int b = start_[std::size_t(j)]; b < bEnd; ++b)
+                    s -= work_[std::size_t(column_[std::size_t(b)])] * value_[std::size_t(b)];
+                const double lij = s / value_[std::size_t(bEnd)];
+                value_[std::size_t(k)] = lij, work_[std::size_t(j)] = lij;
+                sum2 += lij * lij;
             }
+            for (int k = rowStart; k < rowEnd; ++k) work_[std::size_t(column_[std::size_t(k)])] = 0.0;
             double pivot = aii - sum2;
             if (!(pivot > 0)) pivot = aii > 0 ? aii : 1.0;  // not an M-matrix row here: keep M positive definite
             column_.push_back(i), value_.push_back(std::sqrt(pivot));
@@ -99,6 +99,7 @@ private:
     std::vector<int> start_;     // row i of L: [start_[i], start_[i+1]), columns ascending, the diagonal last
     std::vector<int> column_;
     std::vector<double> value_;
+    std::vector<double> work_;  // row i of L, dense, during factorize
 };
 
 } // namespace mmps
