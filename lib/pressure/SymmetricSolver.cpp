@@ -5,6 +5,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 
+#include <stdexcept>
 #include <type_traits>
 
 namespace mmps {
@@ -49,6 +50,7 @@ void SymmetricSolver::compute(const Eigen::SparseMatrix<double>& A) {
 }
 
 SolveResult SymmetricSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    if (!A_) throw std::logic_error("SymmetricSolver::solve(b, x) before compute(A)");
     SolveResult res;
     const double bnorm = b.norm();
     if (bnorm == 0) {

@@ -94,6 +94,18 @@ public:
 
     Eigen::ComputationInfo info() const { return Eigen::Success; }
 
+    // L as a sparse matrix (for checks: L L^T equals A on A's pattern).
+    Eigen::SparseMatrix<double, Eigen::RowMajor> lowerFactor() const {
+        const int n = int(rows());
+        Eigen::SparseMatrix<double, Eigen::RowMajor> L(n, n);
+        std::vector<Eigen::Triplet<double>> t;
+        for (int i = 0; i < n; ++i)
+            for (int k = start_[std::size_t(i)]; k < start_[std::size_t(i) + 1]; ++k)
+                t.emplace_back(i, column_[std::size_t(k)], value_[std::size_t(k)]);
+        L.setFromTriplets(t.begin(), t.end());
+        return L;
+    }
+
 private:
     int diagonal_(int i) const { return start_[std::size_t(i) + 1] - 1; }  // l_ii closes row i
     std::vector<int> start_;     // row i of L: [start_[i], start_[i+1]), columns ascending, the diagonal last

@@ -208,6 +208,51 @@ TEST_CASE("IC(0) of a tridiagonal matrix is its exact Cholesky factor", "[unit][
     CHECK((A * x - b).norm() <= 1e-12 * b.norm());
 }
 
+TEST_CASE("IC(0) reproduces the matrix on its own pattern; one factorisation serves several right-hand sides",
+          "[unit][pressure]") {
+    // An M-matrix with the PPE's structure: a 2D lattice, every node coupled to the nodes within 2.1 spacings
+    // (20 neighbours, as Eq. 13 with r_e = 2.1), weights r_e/r - 1, and a small diagonal excess (the compressible
+    // term of Eq. 11). IC(0) is defined by (L L^T)_ij = a_ij wherever a_ij != 0.
+    const int side = 14, n = side * side;
+    std::vector<Eigen::Triplet<double>> t;
+    for (int a = 0; a < n; ++a) {
+        double diag = 0.05;
+        for (int b = 0; b < n; ++b) {
+            const double dx = a % side - b % side, dy = a / side - b / side, r = std::hypot(dx, dy);
+            if (b == a || r >= 2.1) continue;
+            const double w = 2.1 / r - 1.0;
+            t.emplace_back(a, b, -w), diag += w;
+        }
+        t.emplace_back(a, a, diag);
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    const ZeroFillIncompleteCholesky ic0(A);
+    const Eigen::SparseMatrix<double> L = ic0.lowerFactor();
+    const Eigen::MatrixXd LLt = Eigen::MatrixXd(L) * Eigen::MatrixXd(L).transpose();
+    double worst = 0;
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+            worst = std::max(worst, std::abs(LLt(it.row(), it.col()) - it.value()));
+    CHECK(worst <= 1e-12 * A.diagonal().maxCoeff());
+    CHECK((Eigen::MatrixXd(L).triangularView<Eigen::StrictlyUpper>().toDenseMatrix().cwiseAbs().maxCoeff()) == 0.0);
+
+    // compute once, solve twice: the same bits as two separate solve(A, b, x)
+    SolutionSettings settings;
+    settings.preconditioner = "IC0", settings.tolerance = 1e-10;
+    SymmetricSolver once(settings), each(settings);
+    const Eigen::VectorXd b1 = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0), b2 = Eigen::VectorXd::LinSpaced(n, -3.0, 1.0);
+    Eigen::VectorXd x1 = Eigen::VectorXd::Zero(n), x2 = x1, y1 = x1, y2 = x1;
+    once.compute(A);
+    const SolveResult r1 = once.solve(b1, x1), r2 = once.solve(b2, x2);
+    each.solve(A, b1, y1), each.solve(A, b2, y2);
+    CHECK(r1.converged);
+    CHECK(r2.converged);
+    CHECK((x1 - y1).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((x2 - y2).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((A * x2 - b2).norm() <= 1e-9 * b2.norm());
+}
+
 TEST_CASE("hydrostatic start: one step keeps particles still and pressure positive", "[unit][solver]") {
     auto files = mmps::test::damBreakDictionaries();
     files["system/generateDict"] = "spacing: 0.02\ndomain: {min: [0, 0], max: [0.4, 0.5]}\nregions:\n"
