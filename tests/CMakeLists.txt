@@ -4,6 +4,7 @@ file(GLOB unitSources ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(mmpsUnitTests ${unitSources} unit/main.cxx)
 target_link_libraries(mmpsUnitTests PRIVATE mmpsLib Catch2::Catch2)
 target_include_directories(mmpsUnitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-catch_discover_tests(mmpsUnitTests PROPERTIES LABELS unit)
+# A test whose name the runner does not match (a ';' splits names in ctest) runs nothing and exits 0: fail it.
+catch_discover_tests(mmpsUnitTests PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "No test cases matched|No tests ran")
 
 add_subdirectory(validation)

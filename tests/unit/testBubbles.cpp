@@ -110,7 +110,7 @@ TEST_CASE("A lattice sphere: sphericity and volume", "[bubbles]") {
     CHECK(bubbles[0].volume == Approx(4.0 / 3.0 * M_PI * R * R * R).epsilon(0.03));
 }
 
-TEST_CASE("Bubble ids persist across times; a new bubble gets a new id", "[bubbles]") {
+TEST_CASE("Bubble ids persist across times, and a new bubble gets a new id", "[bubbles]") {
     const Vec<2> a{0.2, 0.3}, b{0.5, 0.3};
     BubbleTracker<2> tracker;
     // First time: the bubble at a is the largest, so it is bubble 0.

@@ -169,7 +169,7 @@ TEST_CASE("bubbleLattice regions: reproducible, inside the lattice box, never cl
     CHECK(differs);  // another seed, other bubbles
 }
 
-TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other; the time is positive", "[unit][dictionary]") {
+TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other, and the time is positive", "[unit][dictionary]") {
     const std::string schemes = "system/mpsSchemes";
     const std::string both = errorOf(schemes, "gamma: 0.01\ndensityRelaxationTime: 0.1\n");
     CHECK(contains(both, "system/mpsSchemes: key 'densityRelaxationTime' (line 2)"));

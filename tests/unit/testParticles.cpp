@@ -208,7 +208,7 @@ TEST_CASE("IC(0) of a tridiagonal matrix is its exact Cholesky factor", "[unit][
     CHECK((A * x - b).norm() <= 1e-12 * b.norm());
 }
 
-TEST_CASE("IC(0) reproduces the matrix on its own pattern; one factorisation serves several right-hand sides",
+TEST_CASE("IC(0) reproduces the matrix on its own pattern, and one factorisation serves several right-hand sides",
           "[unit][pressure]") {
     // An M-matrix with the PPE's structure: a 2D lattice, every node coupled to the nodes within 2.1 spacings
     // (20 neighbours, as Eq. 13 with r_e = 2.1), weights r_e/r - 1, and a small diagonal excess (the compressible
