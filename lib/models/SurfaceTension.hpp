@@ -63,6 +63,19 @@ MMPS_HD void smoothedPhaseFractions(int i, const ParticleView<D>& p, double rs, 
     const double a = 9.0 / (rs * rs);
     double* out = fractions + i * phases;
     for (int k = 0; k < phases; ++k) out[k] = 0.0;
+    // Away from interfaces every fluid neighbour has one phase, whose fraction is then W / W = 1 exactly: found
+    // without the exponentials, which would cost most of this pass.
+    int only = -1;
+    bool mixed = false;
+    p.grid.forEachNear(p.position, p.position[i], rs, [&](int j, const Vec<D>&, double) {
+        if (p.kind[j] != fluidKind) return;
+        if (only < 0) only = p.phase[j];
+        else mixed = mixed || p.phase[j] != only;
+    });
+    if (!mixed) {
+        if (only >= 0) out[only] = 1.0;
+        return;
+    }
     double W = 0;
     p.grid.forEachNear(p.position, p.position[i], rs, [&](int j, const Vec<D>&, double r) {
         if (p.kind[j] != fluidKind) return;  // walls carry no phase: the normalisation by W handles their gap
