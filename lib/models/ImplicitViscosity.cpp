@@ -32,7 +32,8 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     for (std::vector<Pair>& list : pairs_) list.clear();  // a smaller team leaves the last lists empty
     pairCount_.assign(rows, 0);
     firstRow_.assign(threads + 1, rows);
-#pragma omp parallel
+    bool sameSigns = true;  // every image reflects all components alike (no-slip walls, Eq. 23; or no images)
+#pragma omp parallel reduction(&& : sameSigns)
     {
         int t = 0, T = 1;
 #ifdef _OPENMP
@@ -49,18 +50,14 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
                 q.column = j == i ? -1 : row_[j];  // -1: i's own image
                 q.a = a;
                 for (int k = 0; k < D; ++k) q.sign[k] = sign[k] < 0 ? -1 : 1;
+                for (int k = 1; k < D; ++k) sameSigns = sameSigns && q.sign[k] == q.sign[0];
                 out.push_back(q);
             });
             pairCount_[r] = int(out.size() - before);
         }
     }
     std::size_t pairs = 0;
-    bool sameSigns = true;  // every image reflects all components alike (no-slip walls, Eq. 23; or no images)
-    for (const std::vector<Pair>& list : pairs_) {
-        pairs += list.size();
-        for (const Pair& q : list)
-            for (int k = 1; k < D; ++k) sameSigns = sameSigns && q.sign[k] == q.sign[0];
-    }
+    for (const std::vector<Pair>& list : pairs_) pairs += list.size();
 
     SolveResult worst;  // the largest residual of the D solves, their iterations summed
     std::vector<std::pair<int, double>> offDiagonal;

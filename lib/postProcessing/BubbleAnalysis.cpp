@@ -84,7 +84,6 @@ void measureContour2D(vtkPolyData* lines, double h, double& area, double& perime
     }
 }
 
-
 // phi of the header on the grid nodes, scattered from the particles: each fluid particle adds its Gaussian to the
 // nodes within r_s of it. The Gaussian factorises, exp(-9 r^2/r_s^2) = prod_k exp(-9 d_k^2/r_s^2), so a particle
 // costs D (2 r_s/h + 1) exponentials instead of one per node within reach (the gather over the nodes' neighbours

@@ -21,7 +21,8 @@ struct SymmetricSolver::Methods {
     Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, ZeroFillIncompleteCholesky> cgIc0;
     Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cgDiagonal;
     Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner> cgNone;
-    Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> cholmod;
+    using Cholmod = Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower>;
+    Cholmod cholmod;
 };
 
 SymmetricSolver::SymmetricSolver(const SolutionSettings& settings)
@@ -57,24 +58,18 @@ SolveResult SymmetricSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x)
         x.setZero();
         return res;
     }
-    if (settings_.solver == "CHOLMOD") {
-        if (!factorised_) {
-            res.converged = false;
+    withMethod([&](auto& method) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(method)>, Methods::Cholmod>) {
+            res.converged = factorised_;
+            if (factorised_) x = method.solve(b), res.iterations = 1;
         } else {
-            x = methods_->cholmod.solve(b);
-            res.iterations = 1;
+            method.setTolerance(settings_.tolerance);
+            method.setMaxIterations(settings_.maxIter);
+            x = method.solveWithGuess(b, x);
+            res.iterations = int(method.iterations());
+            res.converged = method.info() == Eigen::Success;
         }
-    } else {
-        withMethod([&](auto& cg) {
-            if constexpr (!std::is_same_v<std::decay_t<decltype(cg)>, Eigen::CholmodSupernodalLLT<Methods::Matrix, Eigen::Lower>>) {
-                cg.setTolerance(settings_.tolerance);
-                cg.setMaxIterations(settings_.maxIter);
-                x = cg.solveWithGuess(b, x);
-                res.iterations = int(cg.iterations());
-                res.converged = cg.info() == Eigen::Success;
-            }
-        });
-    }
+    });
     res.residual = (b - *A_ * x).norm() / bnorm;
     if (!(res.residual <= settings_.tolerance * 10)) res.converged = false;
     return res;
