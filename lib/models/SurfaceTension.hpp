@@ -123,6 +123,16 @@ MMPS_HD void contourNormal(int i, const ParticleView<D>& p, const double* fracti
     double M[D][D] = {}, r[D] = {};
     const int phi = p.phase[i];
     const double fi = fractions[i * phases + phi];
+    // Away from interfaces f is the same at every neighbour: the fit's right-hand side is zero and so is the
+    // normal. Found by comparing, without the fit's D x D sums, which would cost most of this pass.
+    bool flat = true;
+    p.grid.forEachNear(p.position, p.position[i], rFit, [&](int j, const Vec<D>&, double dist) {
+        if (j != i && p.kind[j] == fluidKind && dist > 0) flat = flat && fractions[j * phases + phi] == fi;
+    });
+    if (flat) {
+        normal[i] = Vec<D>::zero();
+        return;
+    }
     p.grid.forEachNear(p.position, p.position[i], rFit, [&](int j, const Vec<D>& d, double dist) {
         if (j == i || p.kind[j] != fluidKind || dist <= 0) return;
         const double w = kernelWeight(dist, rFit);
@@ -251,7 +261,12 @@ void computeCurvature(const ParticleView<D>& v, const SurfaceTensionTable& table
     char* transition = a.transition;
     double* raw = a.raw;
     double* kappa = a.kappa;
-    forEach(n, [=] MMPS_HD_LAMBDA(int i) { smoothedPhaseFractions(i, v, sp.rs, phases, fractions); });
+    // Only fluid particles' fractions are read (contourNormal takes fluid neighbours): walls and dummies get none.
+    forEach(n, [=] MMPS_HD_LAMBDA(int i) {
+        if (v.kind[i] == fluidKind) smoothedPhaseFractions(i, v, sp.rs, phases, fractions);
+        else
+            for (int k = 0; k < phases; ++k) fractions[i * phases + k] = 0.0;
+    });
     forEach(n, [=] MMPS_HD_LAMBDA(int i) {
         if (v.kind[i] == fluidKind) contourNormal(i, v, fractions, phases, sp.rFit, sp.minGradient, normal);
         else normal[i] = Vec<D>::zero();

@@ -3,6 +3,11 @@
 #include "models/PressureGradient.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace mmps {
 
@@ -23,43 +28,54 @@ void PressurePoisson<D>::assemble(const ParticleView<D>& p, const MpsConstants& 
         if (inSystem[i]) unknown_[i] = int(particleOfRow_.size()), particleOfRow_.push_back(i);
     const int rows = int(particleOfRow_.size());
 
-    // Pass 1: entries per row (diagonal + neighbours in the system).
-    std::vector<int> start(rows + 1, 0);
-#pragma omp parallel for schedule(static)
-    for (int r = 0; r < rows; ++r) {
-        const int i = particleOfRow_[r];
-        int count = 1;
-        p.grid.forEachNear(p.position, p.position[i], c.reL, [&](int j, const Vec<D>&, double) {
-            if (j != i && unknown_[j] >= 0) ++count;
-        });
-        start[r + 1] = count;
-    }
-    for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
-
-    // Pass 2: fill. The matrix is symmetric, so the row-wise arrays are also its compressed columns.
-    A_.resize(rows, rows);
-    A_.resizeNonZeros(start[rows]);
-    std::copy(start.begin(), start.end(), A_.outerIndexPtr());
-    int* inner = A_.innerIndexPtr();
-    double* value = A_.valuePtr();
+    // One pass over the neighbours, in parallel: thread t takes the rows [begin, end) and keeps their entries,
+    // each row sorted by column, in its own buffer; the rows' offsets follow from the counts, and each thread
+    // then copies its buffer into place. The matrix is symmetric, so these row-wise arrays are also its
+    // compressed columns.
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_max_threads();
+#endif
+    threadEntries_.resize(threads);
+    std::vector<int> start(rows + 1, 0), firstRow(threads, rows);
     b_.resize(rows);
-#pragma omp parallel for schedule(static)
-    for (int r = 0; r < rows; ++r) {
-        const int i = particleOfRow_[r];
-        thread_local std::vector<std::pair<int, double>> entries;  // reused: no allocation per row
-        entries.clear();
-        double diag = diagonal ? diagonal[i] : 0.0;
-        p.grid.forEachNear(p.position, p.position[i], c.reL, [&](int j, const Vec<D>&, double dist) {
-            if (j == i || !carriesPressure(p.kind[j])) return;
-            const double a = ppeCoefficient<D>(dist, p.rho[i], p.rho[j], c);
-            diag += a;
-            if (unknown_[j] >= 0) entries.emplace_back(unknown_[j], -a);
-        });
-        entries.emplace_back(r, diag);
-        std::sort(entries.begin(), entries.end());
-        int k = start[r];
-        for (const auto& [col, v] : entries) inner[k] = col, value[k] = v, ++k;
-        b_[r] = source[i];
+#pragma omp parallel
+    {
+        int t = 0, T = 1;
+#ifdef _OPENMP
+        t = omp_get_thread_num(), T = omp_get_num_threads();
+#endif
+        const int begin = int(std::int64_t(rows) * t / T), end = int(std::int64_t(rows) * (t + 1) / T);
+        firstRow[t] = begin;
+        std::vector<std::pair<int, double>>& mine = threadEntries_[t];
+        mine.clear();
+        for (int r = begin; r < end; ++r) {
+            const int i = particleOfRow_[r];
+            const std::size_t first = mine.size();
+            double diag = diagonal ? diagonal[i] : 0.0;
+            p.grid.forEachNear(p.position, p.position[i], c.reL, [&](int j, const Vec<D>&, double dist) {
+                if (j == i || !carriesPressure(p.kind[j])) return;
+                const double a = ppeCoefficient<D>(dist, p.rho[i], p.rho[j], c);
+                diag += a;
+                if (unknown_[j] >= 0) mine.emplace_back(unknown_[j], -a);
+            });
+            mine.emplace_back(r, diag);
+            std::sort(mine.begin() + std::ptrdiff_t(first), mine.end());
+            start[r + 1] = int(mine.size() - first);
+            b_[r] = source[i];
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
+            A_.resize(rows, rows);
+            A_.resizeNonZeros(start[rows]);
+            std::copy(start.begin(), start.end(), A_.outerIndexPtr());
+        }  // implicit barrier: the arrays are sized before any thread copies into them
+        int* inner = A_.innerIndexPtr();
+        double* value = A_.valuePtr();
+        int k = start[firstRow[t]];
+        for (const auto& [col, v] : mine) inner[k] = col, value[k] = v, ++k;
     }
 }
 

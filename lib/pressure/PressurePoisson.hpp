@@ -7,6 +7,7 @@
 
 #include <Eigen/Sparse>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace mmps {
@@ -42,6 +43,7 @@ private:
     std::vector<int> unknown_;  // particle -> row, -1 if not in the system
     std::vector<int> particleOfRow_;
     Eigen::SparseMatrix<double> A_;
+    std::vector<std::vector<std::pair<int, double>>> threadEntries_;  // assembly buffers, one per thread
     Eigen::VectorXd b_;
 };
 

@@ -135,3 +135,10 @@ set_tests_properties(smoke PROPERTIES LABELS smoke TIMEOUT 900 ENVIRONMENT "MMPS
 # within 1e-6 l0, bubble centroid and rise velocity after a short run within 0.1 % (the issue's limits).
 add_test(NAME gpuCompare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpuCompare.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(gpuCompare PROPERTIES LABELS gpu TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# Under ./Alltest the tests run side by side (ctest -j, one thread each): the longest start first, so that the
+# suite is not left waiting on one of them at the end. COST: about the seconds each takes on one thread.
+set_tests_properties(squareDroplet3D PROPERTIES COST 900)
+set_tests_properties(risingBubble2D risingBubble3D stabilityHighRe PROPERTIES COST 300)
+set_tests_properties(hydrostaticTank3D bubbleSwarm3D PROPERTIES COST 150)
+set_tests_properties(squareDroplet2D bubbleSwarm2D stokesDrop restart PROPERTIES COST 50)
