@@ -26,12 +26,14 @@ add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<
 # noise of the curvature sums at this coarser spacing.
 add_test(NAME squareDroplet2D COMMAND ${run} squareDroplet2D 0.025 --
          "pressure_jump.rel_error<=0.04" "circularity>=0.98")
-# Square droplet 3D at the template's l0 = 0.04 (R/l0 = 6.2), to t = 0.5 (630 steps, 569 s on 2 quiet
-# cores): Laplace jump 2 sigma/R within 5 %, the issue's target. The cube has collapsed by then and the jump has
-# settled: measured on one thread -1.3 to -3.0 % over t = 0.15-0.9, -3.0 % at 0.5 and +0.6 % at 1. A coarser
-# l0 = 0.05 (R/l0 = 5) is cheaper but leaves no more than 8 particles farther than 4 l0 from the interface, and
-# none at t = 1 once the droplet has moved by a fraction of l0.
-add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.04 system/controlDict:endTime=0.5 --
+# Square droplet 3D at the template's l0 = 0.04 (R/l0 = 6.2), to t = 0.3 (380 steps, about 470 s on one thread):
+# Laplace jump 2 sigma/R within 5 %, the issue's target. The cube has collapsed by then and the jump has settled:
+# measured on one thread (2026-12-19) -2.3, -2.3, -2.1, -2.7, -1.9, -3.0 % at t = 0.15, 0.2, 0.25, 0.3, 0.4, 0.5
+# (+0.6 % at 1), with the sphericity 0.969, 0.978, 0.982, 0.985, 0.989, 0.992 (a sphere filled on the lattice has
+# 0.986). Until 2026-12-19 the test ran to t = 0.5 (-3.0 %); t = 0.3 keeps the suite near the 20 minutes of
+# DESIGN.md. A coarser l0 = 0.05 (R/l0 = 5) is cheaper but leaves no more than 8 particles farther than 4 l0 from
+# the interface, and none at t = 1 once the droplet has moved by a fraction of l0.
+add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.04 system/controlDict:endTime=0.3 --
          "pressure_jump.rel_error<=0.05")
 # Rising bubble (Hysing case 2) at l0 = 0.025 (d/l0 = 20, to t = 3, about 3 minutes), against TP2D.
 # The template: both phases compressible (densityVariation 5e-4) from the hydrostatic rest state, acoustic damping 1,
@@ -138,7 +140,10 @@ set_tests_properties(gpuCompare PROPERTIES LABELS gpu TIMEOUT 900 SKIP_RETURN_CO
 
 # Under ./Alltest the tests run side by side (ctest -j, one thread each): the longest start first, so that the
 # suite is not left waiting on one of them at the end. COST: about the seconds each takes on one thread.
-set_tests_properties(squareDroplet3D PROPERTIES COST 900)
-set_tests_properties(risingBubble2D risingBubble3D stabilityHighRe PROPERTIES COST 300)
+set_tests_properties(squareDroplet3D PROPERTIES COST 500)
+set_tests_properties(risingBubble2D risingBubble3D stabilityHighRe PROPERTIES COST 350)
 set_tests_properties(hydrostaticTank3D bubbleSwarm3D PROPERTIES COST 150)
-set_tests_properties(squareDroplet2D bubbleSwarm2D stokesDrop restart PROPERTIES COST 50)
+set_tests_properties(squareDroplet2D bubbleSwarm2D stokesDrop PROPERTIES COST 50)
+# The restart test runs on 2 threads (its bit-for-bit comparisons include the parallel reductions): it takes two
+# slots, so that no other test shares its cores (beside one, it took 191 s instead of 33 s).
+set_tests_properties(restart PROPERTIES COST 50 PROCESSORS 2)
