@@ -9,11 +9,15 @@
 #include "timeStepping/SemiImplicitSolver.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 using namespace mmps;
 using mmps::test::CaseFixture;
@@ -171,6 +175,26 @@ TEST_CASE("PPE matrix Eqs. (10)/(13) is symmetric and positive definite", "[unit
     CHECK((A - A.transpose()).cwiseAbs().maxCoeff() == 0.0);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(A);
     CHECK(eig.eigenvalues().minCoeff() > 0);
+
+    // The rows are assembled in parallel, each thread into its own buffer: any thread count gives the same
+    // matrix and right-hand side bit for bit (the suite runs its tests on one thread each, so this is where the
+    // parallel path is checked).
+#ifdef _OPENMP
+    const int threadsBefore = omp_get_max_threads();
+    for (int threads : {1, 2, 3}) {
+        omp_set_num_threads(threads);
+        PressurePoisson<2> again(s.solution);
+        again.assemble(v, solver.constants(), in, b, nullptr);
+        INFO(threads << " threads");
+        const Eigen::SparseMatrix<double>& B = again.matrix();
+        REQUIRE(B.nonZeros() == ppe.matrix().nonZeros());
+        CHECK(std::equal(B.outerIndexPtr(), B.outerIndexPtr() + B.outerSize() + 1, ppe.matrix().outerIndexPtr()));
+        CHECK(std::equal(B.innerIndexPtr(), B.innerIndexPtr() + B.nonZeros(), ppe.matrix().innerIndexPtr()));
+        CHECK(std::equal(B.valuePtr(), B.valuePtr() + B.nonZeros(), ppe.matrix().valuePtr()));
+        CHECK(again.rhs() == ppe.rhs());
+    }
+    omp_set_num_threads(threadsBefore);
+#endif
 
     // Each CG preconditioner reaches the direct solution; the incomplete factorisations in fewer iterations
     // than the diagonal one.
