@@ -1,13 +1,10 @@
 #include "models/ImplicitViscosity.hpp"
 
+#include "backends/CpuLauncher.hpp"
 #include "models/Viscosity.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <utility>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace mmps {
 
@@ -24,10 +21,7 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     // The pairs of every row, found once for the D components (only their image signs differ) and in parallel:
     // thread t takes the rows [firstRow_[t], firstRow_[t + 1]) and keeps their pairs in visiting order, so that the
     // matrices below are summed in the same order whatever the thread count.
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
+    const int threads = cpu::maxThreads();
     pairs_.resize(threads);
     for (std::vector<Pair>& list : pairs_) list.clear();  // a smaller team leaves the last lists empty
     pairCount_.assign(rows, 0);
@@ -35,11 +29,8 @@ SolveResult ImplicitViscosity<D>::predict(const ParticleView<D>& p, const MpsCon
     bool sameSigns = true;  // every image reflects all components alike (no-slip walls, Eq. 23; or no images)
 #pragma omp parallel reduction(&& : sameSigns)
     {
-        int t = 0, T = 1;
-#ifdef _OPENMP
-        t = omp_get_thread_num(), T = omp_get_num_threads();
-#endif
-        const int begin = int(std::int64_t(rows) * t / T), end = int(std::int64_t(rows) * (t + 1) / T);
+        const cpu::ThreadShare share = cpu::threadShare(rows);
+        const int t = share.thread, begin = share.begin, end = share.end;
         firstRow_[t] = begin;
         std::vector<Pair>& out = pairs_[t];
         for (int r = begin; r < end; ++r) {

@@ -1,13 +1,10 @@
 #include "pressure/PressurePoisson.hpp"
 
+#include "backends/CpuLauncher.hpp"
 #include "models/PressureGradient.hpp"
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace mmps {
 
@@ -32,24 +29,18 @@ void PressurePoisson<D>::assemble(const ParticleView<D>& p, const MpsConstants& 
     // each row sorted by column, in its own buffer; the rows' offsets follow from the counts, and each thread
     // then copies its buffer into place. The matrix is symmetric, so these row-wise arrays are also its
     // compressed columns.
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_max_threads();
-#endif
+    const int threads = cpu::maxThreads();
     threadEntries_.resize(threads);
     std::vector<int> start(rows + 1, 0), firstRow(threads, rows);
     b_.resize(rows);
 #pragma omp parallel
     {
-        int t = 0, T = 1;
-#ifdef _OPENMP
-        t = omp_get_thread_num(), T = omp_get_num_threads();
-#endif
-        const int begin = int(std::int64_t(rows) * t / T), end = int(std::int64_t(rows) * (t + 1) / T);
-        firstRow[t] = begin;
+        const cpu::ThreadShare share = cpu::threadShare(rows);
+        const int t = share.thread;
+        firstRow[t] = share.begin;
         std::vector<std::pair<int, double>>& mine = threadEntries_[t];
         mine.clear();
-        for (int r = begin; r < end; ++r) {
+        for (int r = share.begin; r < share.end; ++r) {
             const int i = particleOfRow_[r];
             const std::size_t first = mine.size();
             double diag = diagonal ? diagonal[i] : 0.0;
