@@ -7,7 +7,8 @@
 #     edited during the run;
 #  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so;
 #  F  A and B again with implicit viscosity, whose pressure predictor carries the last step's pressure
-#     acceleration from step to step (the point array pressureAcceleration of particles.vtu).
+#     acceleration from step to step (the point array pressureAcceleration of particles.vtu);
+#  G  mmpsGenerate again in a case that has run, then a fresh run.
 # B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
 # and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -118,6 +119,15 @@ mmpsSolver -case "$work/F_B" > "$work/F_B/log.2" 2>&1 || fail "F: restart failed
 grep -q "has no pressureAcceleration" "$work/F_B/log.2" && fail "F: the restart did not find pressureAcceleration in 0.1/particles.vtu"
 python3 "$work/compare.py" "$work/F_A" "$work/F_B" | sed 's/^/F (implicit) restart against uninterrupted: /'
 [ "${PIPESTATUS[0]}" -eq 0 ] || fail "F: the implicit restart differs"
+
+# G: generating again in a case that has run replaces 0/ whole: the solver's run state in 0/uniform (the rest
+# pressure of restState: equilibrium) goes with the particles it belonged to, and the next run starts afresh
+cp -r "$work/A" "$work/G"
+[ -f "$work/G/0/uniform/time" ] || fail "G: the first run wrote no run state into 0/ (the test needs restState: equilibrium)"
+mmpsGenerate -case "$work/G" > "$work/G/log.mmpsGenerate" 2>&1 || fail "G: generating again failed"
+[ -e "$work/G/0/uniform" ] && fail "G: generating again left the old run state in 0/uniform"
+set_entry "$work/G" endTime 0.01
+mmpsSolver -case "$work/G" > "$work/G/log.2" 2>&1 || fail "G: the run after generating again failed: $(tail -1 "$work/G/log.2")"
 
 echo "$fails failures"
 [ $fails -eq 0 ]

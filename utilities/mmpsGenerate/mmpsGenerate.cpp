@@ -49,6 +49,10 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
     writeParticles<D>((dir / "particles.vtu").string(), ps, 0.0);
     writePvd(caseDir);
     std::printf("  wrote %s\n", (dir / "particles.vtu").string().c_str());
+    // The solver may have written its run state into 0/ (the rest pressure of restState: equilibrium); it belongs
+    // to the particles just replaced, and a start would read it as a restart of them.
+    if (fs::remove_all(dir / "uniform") > 0)
+        std::printf("  removed %s: the run state of the particles it replaces\n", (dir / "uniform").string().c_str());
     return 0;
 }
 
