@@ -3,7 +3,7 @@
 peak, its time, the velocity at t = 0.1, 0.2, 0.3 and the L1 error of v_c(t) up to the end of the shortest run, as CSV, and
 v_c(t) of every run over the three reference codes as PNG.
 
-Each CASE is a risingBubble3D case that has run (postProcessing/bubbles.csv, log.mmpsSolver); its spacing comes
+Each CASE is a risingBubble3D case that has run (postProcessing/bubbles.csv, solverPerformance.csv); its spacing comes
 from system/generateDict. The quantities are those of utilities/python/risingBubble.py (the whole dispersed phase).
 
 Usage: risingBubble3DSpacing.py -reference DIR -csv OUT.csv -png OUT.png CASE [CASE ...]
@@ -16,6 +16,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "utilities", "python"))
+import mmpsPost as mp  # noqa: E402
 import risingBubble as rb  # noqa: E402
 
 
@@ -25,16 +26,6 @@ def spacing_of(case):
     if not m:
         raise SystemExit(f"{case}/system/generateDict: no spacing entry")
     return float(m.group(1))
-
-
-def wall_time_of(case):
-    """Wall time of the solver's summary line; nan where the run has none (still running, or restarted)."""
-    try:
-        text = open(os.path.join(case, "log.mmpsSolver")).read()
-    except OSError:
-        return float("nan")
-    m = re.findall(r"wall time ([0-9.]+) s", text)
-    return float(m[-1]) if m else float("nan")
 
 
 def main():
@@ -60,7 +51,8 @@ def main():
         vmax, tmax = rb.peak(t, v, 0.0, min(t[-1], 1.0))
         at = {T: np.interp(T, t, v) / np.interp(T, t_ref, v_ref) - 1 if T <= t[-1] else float("nan") for T in (0.1, 0.2, 0.3)}
         rows.append((l0, 0.5 / l0, t[-1], vmax, vmax / rb.DROPS["v_max"] - 1, tmax, tmax / rb.DROPS["t_v_max"] - 1,
-                     at[0.1], at[0.2], at[0.3], rb.relative_l1(t, v, t_ref, v_ref, common_end), wall_time_of(case)))
+                     at[0.1], at[0.2], at[0.3], rb.relative_l1(t, v, t_ref, v_ref, common_end),
+                     mp.read_solver_wall_time(case) or float("nan")))
         ax.plot(t, v, lw=1.5, label=f"l0 = {l0:g} (d/l0 = {0.5 / l0:.1f}): v_max {100 * rows[-1][4]:+.1f} %")
     ax.set_xlim(0, max(r[2] for r in rows)), ax.set_xlabel("t [s]"), ax.set_ylabel("rise velocity v_c [m/s]")
     ax.set_title("risingBubble3D (Adelsberger et al. 2014, case 2) at several spacings")
