@@ -28,13 +28,6 @@ import numpy as np
 import mmpsPost as mp
 
 
-def read(case, name):
-    path = os.path.join(case, "postProcessing", name)
-    if not os.path.isfile(path):
-        raise mp.PostError(f"{path}: not found (see the template's Allrun for what writes it)")
-    return np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
-
-
 def compare(cases, out):
     import matplotlib
     matplotlib.use("Agg")
@@ -42,7 +35,7 @@ def compare(cases, out):
     fig, ax = plt.subplots(figsize=(6, 4))
     finals = []
     for c in cases:
-        e = read(c, "energy.csv")
+        e = mp.read_post_csv(c, "energy.csv")
         bo = mp.read_validation(c).get("bond", (np.nan,))[0]
         ax.plot(e["time"], e["dissipation_rate_percent"], label=f"Bo = {bo:g}")
         finals.append((bo, float(e["dissipation_rate_percent"][-1]), c))
@@ -75,9 +68,9 @@ def main():
     if a.bond is None:
         raise mp.PostError("-bond is required for one case (1.25, 12.5 or 125)")
     out = os.path.join(a.case, "postProcessing")
-    e = read(a.case, "energy.csv")
-    b = read(a.case, "bubbles.csv")
-    prof = read(a.case, "densityProfile.csv")
+    e = mp.read_post_csv(a.case, "energy.csv")
+    b = mp.read_post_csv(a.case, "bubbles.csv")
+    prof = mp.read_post_csv(a.case, "densityProfile.csv")
     times = np.unique(b["time"])
     below = b["y"] < a.layer if a.layer is not None else np.ones(len(b), bool)
     first = b[(b["time"] == times[0]) & below]
@@ -98,7 +91,7 @@ def main():
              ("density_profile_rms_start", dist0, None, None),
              ("density_profile_rms_end", dist1, None, None),
              ("bubble_volume_change", volumes[-1] / volumes[0] - 1 if volumes[0] > 0 else None, 0.0, None)]
-    stab = read(a.case, "stability.csv")
+    stab = mp.read_post_csv(a.case, "stability.csv")
     for c in stab.dtype.names:
         if c.startswith("volume_change_"):
             table.append((c, float(np.max(np.abs(stab[c]))), 0.0, None))

@@ -26,10 +26,7 @@ def main():
     p.add_argument("-speed-factor", type=float, default=None, help="largest speed / physical bound (default: report only)")
     p.add_argument("-min-distance", type=float, default=None, help="smallest particle distance / l0 (default: report only)")
     a = p.parse_args()
-    path = os.path.join(a.case, "postProcessing", "stability.csv")
-    if not os.path.isfile(path):
-        raise mp.PostError(f"{path}: not found (the solver writes it every step)")
-    d = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    d = mp.read_post_csv(a.case, "stability.csv")
     results = []
     results.append(("end time reached", d["time"].max(), f">= {a.end:g}", d["time"].max() >= a.end - 1e-9))
     failures = int(np.sum(d["ppe_converged"] == 0))

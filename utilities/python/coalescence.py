@@ -25,14 +25,12 @@ def main():
     p.add_argument("-g", type=float, default=9.81)
     p.add_argument("-snapshots", default="0,0.25,0.5,0.75,1.0")
     a = p.parse_args()
-    path = os.path.join(a.case, "postProcessing", "bubbles.csv")
-    if not os.path.isfile(path):
-        raise mp.PostError(f"{path}: not found; the bubbles function object or mmpsBubbles writes it")
-    d = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    d = mp.read_post_csv(a.case, "bubbles.csv", ("time", "bubble", "volume", "y", "v"))
     times = np.unique(d["time"])
     first = d[d["time"] == times[0]]
     if len(first) < 2:
-        raise mp.PostError(f"{path}: {len(first)} bubble(s) at t = {times[0]:g}; two expected")
+        raise mp.PostError(f"{a.case}/postProcessing/bubbles.csv: {len(first)} bubble(s) at t = {times[0]:g}; "
+                           "two expected")
     first = first[np.argsort(first["y"])]
     lower_id, upper_id = int(first["bubble"][0]), int(first["bubble"][-1])
     small = 0.05 * first["volume"][0]

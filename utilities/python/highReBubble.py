@@ -30,10 +30,7 @@ def main():
     p.add_argument("-g", type=float, default=9.8)
     p.add_argument("-snapshots", default="0,0.1375,0.2375,0.3")
     a = p.parse_args()
-    path = os.path.join(a.case, "postProcessing", "bubbles.csv")
-    if not os.path.isfile(path):
-        raise mp.PostError(f"{path}: not found; the bubbles function object or mmpsBubbles writes it")
-    d = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    d = mp.read_post_csv(a.case, "bubbles.csv", ("time", "bubble", "volume", "y", "v"))
     times = np.unique(d["time"])
     main_rows = []
     for t in times:

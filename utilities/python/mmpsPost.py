@@ -126,6 +126,29 @@ def estimate_spacing(points, sample=256):
     return float(np.sqrt(np.median(nearest)))
 
 
+# What writes each postProcessing CSV, for the message when one is missing.
+_WRITERS = {
+    "bubbles.csv": "the bubbles function object or mmpsBubbles writes it",
+    "stability.csv": "the solver writes it every step",
+    "energy.csv": "the energy function object or mmpsEnergy writes it",
+    "densityProfile.csv": "mmpsDensityProfile writes it",
+}
+
+
+def read_post_csv(case_dir, name, columns=()):
+    """postProcessing/<name> of a case as a numpy structured array (one row at least), with a PostError that
+    names the file and what writes it when it is missing, or the first of `columns` it lacks."""
+    path = os.path.join(case_dir, "postProcessing", name)
+    if not os.path.isfile(path):
+        hint = _WRITERS.get(name, "see the template's Allrun for what writes it")
+        raise PostError(f"{path}: not found; {hint}")
+    data = np.atleast_1d(np.genfromtxt(path, delimiter=",", names=True))
+    for c in columns:
+        if data.dtype.names is None or c not in data.dtype.names:
+            raise PostError(f"{path}: column '{c}' missing")
+    return data
+
+
 def read_solver_wall_time(case_dir):
     """Column wall_time_s of postProcessing/solverPerformance.csv (last data row), or None if absent."""
     path = os.path.join(case_dir, "postProcessing", "solverPerformance.csv")

@@ -39,14 +39,7 @@ ADELSBERGER_CODES = ("DROPS", "NaSt3D", "OpenFOAM")
 
 def read_bubbles(case, dim):
     """array(time, volume, shape, y_c, v_mean, bubbles) over the whole dispersed phase at each sampled time."""
-    path = os.path.join(case, "postProcessing", "bubbles.csv")
-    if not os.path.isfile(path):
-        raise mp.PostError(f"{path}: not found; run mmpsBubbles, or the solver with the bubbles function object")
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    data = np.atleast_1d(data)
-    for c in ("time", "volume", "y", "v", "surface", "particles"):
-        if c not in data.dtype.names:
-            raise mp.PostError(f"{path}: column '{c}' missing")
+    data = mp.read_post_csv(case, "bubbles.csv", ("time", "volume", "y", "v", "surface", "particles"))
     rows = []
     for t in np.unique(data["time"]):
         b = data[data["time"] == t]
