@@ -28,18 +28,29 @@ MMPS_HD double shiftingWeight(double r, double re) { return r < re ? (1 - r / re
 // step: a pressure-carrying particle outside it is on the free surface, and i is not shifted when it or a
 // neighbour is.
 // grad C_i = (1/c0) sum_j w'(r_ij) (r_i - r_j)/r_ij with w' = -2 (1 - r/re)/re: it points to the crowded side.
+// Near an interface between phases the shift keeps only its part along the interface: across it, it would carry
+// particles into the other phase (the interface treatment of Mokos et al. 2017, Comput. Phys. Commun. 213, in the
+// form that Lind et al. give the free surface). The normal is the direction of the other phases' particles,
+// sum_j w'(r_ij) (r_j - r_i)/r_ij over the fluid neighbours of another phase.
 template <int D>
 MMPS_HD Vec<D> shiftDisplacement(int i, const ParticleView<D>& p, const ShiftingParameters& s, double dt,
                                   const char* inSystem) {
     bool nearSurface = inSystem && !inSystem[i];
-    Vec<D> gradC = Vec<D>::zero();
+    Vec<D> gradC = Vec<D>::zero(), towardsOther = Vec<D>::zero();
     p.grid.forEachNear(p.position, p.position[i], s.re, [&](int j, const Vec<D>& d, double r) {
         if (j == i || r <= 0) return;
         if (inSystem && carriesPressure(p.kind[j]) && !inSystem[j]) nearSurface = true;
-        gradC += d * (2.0 * (1.0 - r / s.re) / (s.re * r));  // d = r_j - r_i
+        const Vec<D> w = d * (2.0 * (1.0 - r / s.re) / (s.re * r));  // d = r_j - r_i
+        gradC += w;
+        if (p.kind[j] == fluidKind && p.phase[j] != p.phase[i]) towardsOther += w;
     });
     if (nearSurface) return Vec<D>::zero();
     Vec<D> dr = gradC * (-s.coefficient * s.l0 * norm(p.velocity[i]) * dt / s.c0);
+    const double t = norm(towardsOther);
+    if (t > 0) {
+        const Vec<D> nrm = towardsOther * (1.0 / t);
+        dr -= nrm * dot(dr, nrm);
+    }
     const double len = norm(dr), cap = s.maxShift * s.l0;
     return len > cap ? dr * (cap / len) : dr;
 }
