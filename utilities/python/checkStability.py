@@ -11,7 +11,6 @@ Without those two options the speed ratio, the smallest distance and the strande
 Usage: checkStability.py -case DIR -end T [-volume 0.02] [-speed-factor F] [-min-distance D]
 """
 import argparse
-import os
 
 import numpy as np
 
