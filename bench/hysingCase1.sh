@@ -7,7 +7,7 @@
 # circularity 0.9013 at t = 1.9041. The bubble stays whole in all reference codes. Writes
 #   spacing,particles,steps,wall_time_s,y_c3,err_yc3,v_max,err_vmax,t_vmax,err_t_vmax,circularity_min,t_circularity_min,area_change,bubbles_end
 #   bench/hysingCase1.sh [SPACINGS="0.025 0.02"] [OUT=bench/results/hysingCase1.csv]
-# Scheme overrides from the environment, for the runs of README "Status": CORRECTIVE_MATRIX (true/false,
+# Scheme overrides from the environment, for the runs of doc/validation.md: CORRECTIVE_MATRIX (true/false,
 # mpsSchemes pressureGradient.correctiveMatrix) and MAX_CAPILLARY (controlDict maxCapillary), e.g.
 #   CORRECTIVE_MATRIX=true MAX_CAPILLARY=0.2 bench/hysingCase1.sh 0.025 bench/results/hysingCase1_correctiveMatrix.csv
 # About 3 minutes (l0 = 0.025) and 5 minutes (0.02) per run on one core.

@@ -95,7 +95,7 @@ struct SchemeSettings {
     // With the implicit scheme: the solve carries the previous step's pressure acceleration -(1/rho) grad P^n
     // (Eq. 12), taken out again before the projection, as OpenFOAM's momentum predictor carries -grad p. Without
     // it the viscous stress acts on u* without the pressure's jump at a density interface, a splitting error of
-    // order dt that grows with the density ratio (README "Status", bench/stokesDrop.sh).
+    // order dt that grows with the density ratio (doc/validation.md, bench/stokesDrop.sh).
     bool viscosityPressurePredictor = true;
     // Compressible phases, Eq. (11): sound speed per phase name; phases not listed take
     // C_s = sqrt(dP / (rho_phase densityVariation)), dP the scene's pressure scale (README, soundSpeedRule).

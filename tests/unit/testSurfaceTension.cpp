@@ -203,7 +203,7 @@ TEST_CASE("Laplace jump: a drop at rest with its jump in the pressure feels no f
 // Long waves restore as in the continuum (measured 0.91 at 24 l0, 0.86 at 48 l0); short ones much less, as the
 // Gaussian smoothing of Eq. (16) and the fits of Eqs. (17)-(19) filter them (0.22 at 8 l0, 0.007 at 4 l0), and the
 // particle zigzag (2 l0) has no restoring force at all. So the explicit force's stable step, 2 / omega, is 50-400
-// times the capillary limit on the lattice (README "Status": what breaks bubbles up is not this linear wave).
+// times the capillary limit on the lattice (doc/validation.md: what breaks bubbles up is not this linear wave).
 namespace {
 double capillaryStiffnessRatio(double wavelength) {
     const double sigma = 24.5, rhoL = 1000, rhoG = 100, delta = 1e-3 * l0;

@@ -5,7 +5,7 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTemplate.sh ${CMAKE_SOURCE_DIR} ${CMAKE_B
 # Hydrostatic tank 2D, l0 = H/25: bottom pressure within 2 % of rho g H over the last 20 % of the run
 # (the issue's target), no particle leaves the tank, pressure profile rms within 3 % of rho g H.
 # Measured with the template's corrective-matrix gradient: +0.03 %, 1.3 % (the largest speed, 0.09 sqrt(gH), is
-# written to validation.csv; the issue's 0.01 is not met, README "Status"). The rms speed over the same last 20 %
+# written to validation.csv; the issue's 0.01 is not met, doc/validation.md). The rms speed over the same last 20 %
 # checks that the motion levels off: 0.015 sqrt(gH) measured; without the correction it grows to 0.032 there.
 add_test(NAME hydrostaticTank2D COMMAND ${run} hydrostaticTank2D 0.02 --
          "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03"
@@ -18,7 +18,7 @@ add_test(NAME hydrostaticTank3D COMMAND ${run} hydrostaticTank3D 0.01 system/con
 # Dam break, l0 = a/20: the surge front is recorded against Martin & Moyce (1952) in validation.csv.
 # Checked: the run completes, no particle leaves the tank, and the front leads the experiment by at most
 # 20 % (measured 14.7 % at this spacing, 19.6 % at the template's a/40; the issue's 5 % target is NOT met:
-# see README "Known limitations").
+# see doc/validation.md).
 add_test(NAME damBreak2D COMMAND ${run} damBreak2D 0.0073 -- "max_abs_rel_error<=0.20")
 # Square droplet 2D at l0 = 0.025 (R/l0 = 9, to t = 1): Laplace jump within 4 % and circularity >= 0.98.
 # Measured (both phases compressible, mixed form of Eq. 11): -1.2 % and 0.993 here, -1.6 % and 0.993 at the
@@ -86,7 +86,7 @@ add_test(NAME bubbleSwarm2D COMMAND ${run} bubbleSwarm2D 0.25e-3 system/controlD
 # Taylor-Green vortex (Re = 100) at the template's l0 = L/25, to t = 1 (about 30 s on one core): how much the
 # single-phase core dissipates beyond the viscosity. Measured: nu_eff = 1.72 nu (t = 1; 1.67 nu to t = 2, 3.0 nu at
 # l0 = L/12.5), amplitude -24.6 % at t = 1 against the exact decay: the collision model of Eqs. (20)-(21) takes
-# most of it (README "Status"). Checked: the scheme's share of the dissipation stays below the physical one
+# most of it (doc/validation.md). Checked: the scheme's share of the dissipation stays below the physical one
 # (nu_eff < 2 nu, a regression guard, not the exact solution), the amplitude within 30 % of the exact one, no
 # particle leaves the box.
 add_test(NAME taylorGreen2D COMMAND ${run} taylorGreen2D 0.02 system/controlDict:endTime=1.0 --

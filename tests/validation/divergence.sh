@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Divergence and write faults end with a clear message and keep what was computed:
 #  1  a run that blows up (risingBubble2D with reGradient 2.1 at l0 = 0.04 and, as the template was before, the gas
-#     alone compressible from the lattice state, undamped; README "Known limitations") stops at the
+#     alone compressible from the lattice state, undamped; doc/validation.md) stops at the
 #     speed guard: exit code 1, one error line naming the speed, the bound and the particle, the last good state
 #     as a time directory T/ (restartable) and the failing state as T'.failed/;
 #  2  the same with the guard off (maxSpeedRatio: 0) still ends cleanly, on NaN or a particle leaving the domain;

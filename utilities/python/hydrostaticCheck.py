@@ -16,7 +16,7 @@ Rows go to postProcessing/validation.csv with the solver's wall time; the last p
 postProcessing/pressureProfile.csv (y,p,p_theory); the motion at every written time to postProcessing/tankMotion.csv
 (t, largest and rms fluid speed over sqrt(gH), kinetic energy per unit mass, change of the fluid's mean height), and
 with -plot a second PNG (<plot>_motion.png) of the speeds against t on a log scale: a still tank stays flat, a
-growing one shows the rate at which particle motion is amplified (README, "Status").
+growing one shows the rate at which particle motion is amplified (doc/validation.md).
 
 Usage: hydrostaticCheck.py -case DIR -rho 1000 -g 9.81 -H 0.5 [-plot out.png] [-window 0.2]
 """
