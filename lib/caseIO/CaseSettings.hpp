@@ -97,6 +97,9 @@ struct SchemeSettings {
     // it the viscous stress acts on u* without the pressure's jump at a density interface, a splitting error of
     // order dt that grows with the density ratio (doc/validation.md, bench/stokesDrop.sh).
     bool viscosityPressurePredictor = true;
+    // The viscous stress: laplacian (Eq. 4, div(mu grad u), the paper) or full, which adds div(mu grad u^T) where
+    // the viscosity jumps (models/ViscousStress.hpp; not in the paper), explicitly with either scheme.
+    std::string viscosityStress = "laplacian";
     // Compressible phases, Eq. (11): sound speed per phase name; phases not listed take
     // C_s = sqrt(dP / (rho_phase densityVariation)), dP the scene's pressure scale (README, soundSpeedRule).
     std::vector<std::pair<std::string, double>> soundSpeed;

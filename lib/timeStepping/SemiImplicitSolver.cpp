@@ -7,6 +7,7 @@
 #include "models/ImplicitViscosity.hpp"
 #include "models/PressureGradient.hpp"
 #include "models/Viscosity.hpp"
+#include "models/ViscousStress.hpp"
 #include "operators/MpsOperators.hpp"
 #include "output/ParticleIO.hpp"
 
@@ -56,6 +57,8 @@ std::string ActiveModels::describe() const {
     add(viscosity && implicitViscosity && !pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler)");
     add(pressurePredictor, "viscosity (Eq. 4, mirror walls Eqs. 22-23, implicit backward Euler with the previous "
                            "step's pressure acceleration)");
+    add(viscousStressTranspose, "viscous stress transpose part div(mu grad u^T) at the viscosity jumps (explicit; "
+                                "viscosity.stress full, not in the paper)");
     s += std::string(s.empty() ? "" : ", ") + "PPE mixed source (Eqs. 10, 13";
     if (densityRelaxationTime > 0) {
         char buf[96];
@@ -115,12 +118,16 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                                  " phases; re-run mmpsGenerate");
         phasePresent[ps_.phase[i]] = 1;
     }
+    double muMin = 1e300, muMax = 0;
     for (std::size_t k = 0; k < phasePresent.size(); ++k) {
         const Phase& ph = s_.physics.phases[k];
         if (!phasePresent[k]) continue;
         if (ph.mu > 0) models_.viscosity = true;
         maxKinematicViscosity_ = std::max(maxKinematicViscosity_, ph.mu / ph.rho);
+        muMin = std::min(muMin, ph.mu), muMax = std::max(muMax, ph.mu);
     }
+    // viscosity.stress: full adds something only where the viscosity jumps.
+    models_.viscousStressTranspose = models_.viscosity && s_.schemes.viscosityStress == "full" && muMax > muMin;
     models_.gravity = g2 > 0;
     models_.pressureGradient.stabilisingTerm = s_.schemes.stabilisingTerm;
     models_.pressureGradient.correctiveMatrix = s_.schemes.correctiveMatrix;
@@ -221,6 +228,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.c = c_, d.walls = walls_, d.gravity = gravity_;
     d.viscosity = models_.viscosity, d.implicitViscosity = models_.implicitViscosity;
     d.pressurePredictor = models_.pressurePredictor;
+    d.viscousStressTranspose = models_.viscousStressTranspose;
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
     d.laplaceJump = models_.laplaceJump;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
@@ -622,10 +630,19 @@ void SemiImplicitSolver<D>::advance(double dt) {
         const SurfaceTensionParameters sp = surfaceParameters_;
         const bool surfaceForce = surfaceTension && !models_.laplaceJump;
         const Vec<D>* pressureShare = models_.pressurePredictor ? ps_.pressureAcceleration.data() : nullptr;
+        const bool stressTranspose = models_.viscousStressTranspose;
+        if (stressTranspose) {
+            gradU_.resize(n);
+            cpu::forEachParticle(n, [&](int i) {
+                if (v.kind[i] == fluidKind) gradU_[i] = velocityGradient(i, v, c.reG, c.n0G);
+            });
+        }
+        const VelocityGradient<D>* gradU = gradU_.data();
         cpu::forEachParticle(n, [&](int i) {
             if (v.kind[i] != fluidKind) { uStar_[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
+            if (stressTranspose) a += viscousStressTransposeAcceleration(i, v, gradU, c.reG, c.n0G);
             if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, phaseRho, curvature[i], table, sp);
             if (pressureShare) a += pressureShare[i];
             if (implicit) explicitAcceleration_[i] = a;

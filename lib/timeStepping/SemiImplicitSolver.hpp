@@ -7,6 +7,7 @@
 #include "models/FreeSurface.hpp"
 #include "models/ParticleShifting.hpp"
 #include "models/SurfaceTension.hpp"
+#include "models/ViscousStress.hpp"
 #include "neighbours/CellGrid.hpp"
 #include "operators/ParticleView.hpp"
 #include "particles/ParticleSet.hpp"
@@ -29,6 +30,7 @@ struct ActiveModels {
     bool viscosity = false;     // some phase has mu > 0
     bool implicitViscosity = false; // mpsSchemes viscosity.scheme: implicit
     bool pressurePredictor = false; // implicit, with viscosity.pressurePredictor
+    bool viscousStressTranspose = false; // viscosity.stress: full, and the phases' viscosities differ
     bool gravity = false;       // |g| > 0
     bool freeSurface = false;   // the fluid does not fill the box
     PressureGradientScheme pressureGradient; // mpsSchemes pressureGradient
@@ -132,6 +134,7 @@ private:
     std::unique_ptr<ImplicitViscosity<D>> implicitViscosity_;
     SolveResult lastViscousSolve_;
     std::vector<Vec<D>> explicitAcceleration_;
+    std::vector<VelocityGradient<D>> gradU_;  // viscosity.stress: full
     // per-particle work arrays of the step
     std::vector<double> phaseRho_, rho_, mu_, n_, source_, compressibleDiagonal_, smoothedRho_;
     std::vector<int> neighbourCount_;

@@ -183,3 +183,16 @@ TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other, and t
     CHECK(s.gammaAt(1e-3) == Approx(0.02));
     CHECK(s.gammaAt(0.1) == 1.0);
 }
+
+TEST_CASE("mpsSchemes: viscosity.stress is laplacian (default) or full", "[unit][dictionary]") {
+    const std::string schemes = "system/mpsSchemes";
+    CHECK(contains(errorOf(schemes, "viscosity:\n  stress: ful\n"),
+                   "key 'viscosity.stress' (line 2): expected one of laplacian, full, got 'ful'"));
+    CHECK(errorOf(schemes, "viscosity:\n  stress: full\n").empty());
+    auto files = mmps::test::damBreakDictionaries();
+    CaseFixture plain(files);
+    CHECK(readCase(plain.dir()).schemes.viscosityStress == "laplacian");
+    files[schemes] = "viscosity:\n  stress: full\n";
+    CaseFixture full(files);
+    CHECK(readCase(full.dir()).schemes.viscosityStress == "full");
+}

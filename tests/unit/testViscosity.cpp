@@ -2,6 +2,7 @@
 #include "Lattice.hpp"
 #include "models/ImplicitViscosity.hpp"
 #include "models/Viscosity.hpp"
+#include "models/ViscousStress.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -86,4 +87,59 @@ TEST_CASE("implicit viscosity: uniform flow stays uniform off the walls, free-sl
     CHECK(uStar[centre][1] == Approx(-9.81 * dt).epsilon(1e-4));
     for (std::size_t i = 0; i < uStar.size(); ++i)
         if (lat.x[i][1] < 0.5 * l0) CHECK(std::abs(uStar[i][1]) < 0.99 * 9.81 * dt);  // normal, first row: damped by 2-5 %
+}
+
+// viscosity.stress: full (models/ViscousStress.hpp). The velocity gradient with the corrective matrix is exact for
+// a linear field on a perturbed lattice, and the transpose part div(mu grad u^T) is zero where mu is uniform; at a
+// flat viscosity jump its integral across the interface is the jump of mu du_y/dx, as the continuum gives.
+TEST_CASE("viscous stress transpose part: exact velocity gradient, zero at uniform viscosity, the stress jump at an interface", "[unit][viscosity]") {
+    constexpr int D = 2;
+    const double l0 = 0.05;
+    const int m = 24;
+    Lattice<D> lat(m, l0, 3.1 * l0, 0.1);
+    const MpsConstants c = constants(D, l0);
+    // Linear field u = A x: the gradient is A at every particle with a full neighbourhood, and close to it at the edges.
+    const double A[2][2] = {{0.3, -1.2}, {0.7, -0.3}};
+    std::vector<Vec<D>> u(lat.x.size());
+    for (std::size_t i = 0; i < u.size(); ++i)
+        for (int k = 0; k < D; ++k) u[i][k] = A[k][0] * lat.x[i][0] + A[k][1] * lat.x[i][1];
+    lat.view.velocity = u.data();
+    std::vector<VelocityGradient<D>> g(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i) g[i] = velocityGradient(int(i), lat.view, c.reG, c.n0G);
+    const int mid = lat.centre();
+    for (int k = 0; k < D; ++k)
+        for (int l = 0; l < D; ++l) CHECK(std::abs(g[mid].row[k][l] - A[k][l]) < 1e-10);
+
+    // Uniform viscosity: no transpose force anywhere (the continuum's mu grad(div u) is left out by design).
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        const Vec<D> a = viscousStressTransposeAcceleration(int(i), lat.view, g.data(), c.reG, c.n0G);
+        CHECK(a[0] == 0.0);
+        CHECK(a[1] == 0.0);
+    }
+
+    // Shear u = (0, s x) across y = y_m with mu1 below and mu2 above, rho = 1: the x-component of div(mu grad u^T)
+    // is s (mu2 - mu1) delta(y - y_m), the y-component 0. Summed over a column of particles (each of height l0)
+    // away from the lattice's edges, a_x l0 gives s (mu2 - mu1).
+    const double s = 0.8, mu1 = 10.0, mu2 = 0.1;
+    const double ym = 0.5 * (m - 1) * l0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        u[i] = Vec<D>{0.0, s * lat.x[i][0]};
+        lat.mu[i] = lat.x[i][1] < ym ? mu1 : mu2;
+    }
+    lat.refresh();
+    lat.view.velocity = u.data();
+    for (std::size_t i = 0; i < u.size(); ++i) g[i] = velocityGradient(int(i), lat.view, c.reG, c.n0G);
+    // Columns by lattice index (particle i sits in column i % m), six in the middle, off the lattice's side edges.
+    const int first = m / 2 - 3, columns = 6;
+    double integral = 0, normal = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        const int column = int(i) % m;
+        if (column < first || column >= first + columns) continue;
+        const Vec<D> a = viscousStressTransposeAcceleration(int(i), lat.view, g.data(), c.reG, c.n0G);
+        integral += a[0] * l0, normal += a[1] * l0;
+    }
+    // On the exact lattice the discrete divergence of the step telescopes to the jump; the jitter (0.1 l0) moves it.
+    const double expected = s * (mu2 - mu1) * columns;
+    CHECK(std::abs(integral - expected) < 0.05 * std::abs(expected));  // 2.3 % at this jitter
+    CHECK(std::abs(normal) < 0.05 * std::abs(expected));
 }

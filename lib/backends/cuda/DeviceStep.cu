@@ -7,6 +7,7 @@
 #include "models/DensitySmoothing.hpp"
 #include "models/PressureGradient.hpp"
 #include "models/Viscosity.hpp"
+#include "models/ViscousStress.hpp"
 #include "operators/MpsOperators.hpp"
 
 #include <thrust/binary_search.h>
@@ -130,6 +131,7 @@ struct DeviceState {
     DeviceArray<double> previousPressure;  // P^n, with acoustic damping
     // the step's work arrays
     DeviceArray<Vec<D>> uStar, uNew, acceleration, shift;
+    DeviceArray<VelocityGradient<D>> gradU;  // viscosity.stress: full
     DeviceArray<double> numberDensity, source, diagonal;
     DeviceArray<int> neighbourCount;
     DeviceArray<char> inSystem;
@@ -417,6 +419,7 @@ DeviceStep<D>::DeviceStep(const DeviceStepSetup<D>& setup, const ParticleSet<D>&
     if (setup.acousticDamping) m.dampingTime.upload(setup.dampingTime), m.previousPressure.resize(n);
     m.phaseRho.resize(n), m.rho.resize(n), m.smoothedRho.resize(n), m.mu.resize(n);
     m.uStar.resize(n), m.uNew.resize(n), m.acceleration.resize(n);
+    if (setup.viscousStressTranspose) m.gradU.resize(n);
     if (setup.particleShifting) m.shift.resize(n);
     m.numberDensity.resize(n), m.source.resize(n), m.diagonal.resize(n), m.neighbourCount.resize(n), m.inSystem.resize(n);
     if (setup.surfaceTension) {
@@ -494,10 +497,17 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         Vec<D>* us = m.uStar.data();
         Vec<D>* acc = m.acceleration.data();
         const Vec<D>* pressureShare = s.pressurePredictor ? m.pressureAcceleration.data() : nullptr;
+        const bool stressTranspose = s.viscousStressTranspose;
+        VelocityGradient<D>* gradU = stressTranspose ? m.gradU.data() : nullptr;
+        if (stressTranspose)
+            forEachParticle(n, [=] __device__(int i) {
+                if (v.kind[i] == fluidKind) gradU[i] = velocityGradient(i, v, c.reG, c.n0G);
+            });
         forEachParticle(n, [=] __device__(int i) {
             if (v.kind[i] != fluidKind) { us[i] = Vec<D>::zero(); return; }
             Vec<D> a = g;
             if (viscosity) a += viscousAcceleration(i, v, c, walls);
+            if (stressTranspose) a += viscousStressTransposeAcceleration(i, v, gradU, c.reG, c.n0G);
             if (surfaceForce && transition[i]) a += surfaceTensionAcceleration(i, v, pr, kappa[i], table, sp);
             if (pressureShare) a += pressureShare[i];
             if (implicit) acc[i] = a;

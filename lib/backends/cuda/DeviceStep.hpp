@@ -30,6 +30,7 @@ struct DeviceStepSetup {
     Vec<D> gravity;
     bool viscosity = false, implicitViscosity = false, densitySmoothing = false, surfaceTension = false;
     bool pressurePredictor = false;  // viscosity.pressurePredictor with the implicit scheme
+    bool viscousStressTranspose = false;  // viscosity.stress: full (models/ViscousStress.hpp)
     bool laplaceJump = false;  // surfaceTension.model: pressureJump (LaplaceJump in SurfaceTension.hpp)
     bool compressible = false, freeSurface = false, collision = false;
     PressureGradientScheme pressureGradient;
