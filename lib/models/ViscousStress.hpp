@@ -3,8 +3,9 @@
 // viscous force only where mu is uniform. A Newtonian fluid's is div[mu (grad u + grad u^T)]; for an
 // incompressible flow the second part, div(mu grad u^T) = (grad u)^T grad mu, vanishes where mu is uniform and
 // is concentrated where it jumps. There it carries the normal viscous stress 2 mu du_n/dn of a bubble's surface,
-// through which a liquid brakes a bubble in irrotational flow (Levich's drag, D = 8 pi mu U per unit length for
-// a circle in 2D): with Eq. (4) alone the liquid sees the weaker condition mu du/dn = 0 there.
+// through which a liquid brakes a bubble in irrotational flow (the irrotational drag: 12 pi mu U R for a sphere,
+// Levich's, and 8 pi mu U per unit length for a circle): with Eq. (4) alone the liquid sees the weaker condition
+// mu du/dn = 0 there, and half that dissipation.
 #pragma once
 #include "models/PressureGradient.hpp"
 #include "operators/Kernel.hpp"
