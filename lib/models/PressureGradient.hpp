@@ -53,6 +53,14 @@ MMPS_HD bool solveSmallSymmetric(const double (&m)[3][3], const Vec<D>& b, doubl
     }
 }
 
+// The corrective matrix's validity bound: det(M) of a neighbourhood below half its full-lattice value (n0/D)^D
+// (a free surface, a splash) keeps the paper's factor D/n0 instead of M^-1.
+template <int D>
+MMPS_HD double correctiveMatrixMinDeterminant(double n0) {
+    const double lattice = n0 / double(D);
+    return 0.5 * (D == 2 ? lattice * lattice : lattice * lattice * lattice);
+}
+
 // Eq. (12): the continuous-acceleration pressure gradient, -(1/rho) grad P, with the interparticle density
 // 2/(rho_i + rho_j) and the particle-stabilising term (P_i - P'_min)/rho_i. Returns the acceleration.
 //
@@ -80,9 +88,8 @@ MMPS_HD Vec<D> pressureAcceleration(int i, const ParticleView<D>& p, const MpsCo
                 for (int l = 0; l < D; ++l) m[k][l] += w * d[k] * d[l];
     });
     if (scheme.correctiveMatrix) {
-        const double lattice = c.n0G / double(D);
         Vec<D> corrected;
-        if (solveSmallSymmetric<D>(m, g, 0.5 * (D == 2 ? lattice * lattice : lattice * lattice * lattice), corrected))
+        if (solveSmallSymmetric<D>(m, g, correctiveMatrixMinDeterminant<D>(c.n0G), corrected))
             return -corrected;
     }
     return g * (-double(D) / c.n0G);

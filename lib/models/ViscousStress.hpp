@@ -37,8 +37,7 @@ MMPS_HD VelocityGradient<D> velocityGradient(int i, const ParticleView<D>& p, do
         for (int k = 0; k < D; ++k)
             for (int l = 0; l < D; ++l) m[k][l] += w * d[k] * d[l];
     });
-    const double lattice = n0 / double(D);
-    const double minDeterminant = 0.5 * (D == 2 ? lattice * lattice : lattice * lattice * lattice);
+    const double minDeterminant = correctiveMatrixMinDeterminant<D>(n0);
     for (int l = 0; l < D; ++l) {
         Vec<D> corrected;
         if (solveSmallSymmetric<D>(m, g.row[l], minDeterminant, corrected)) g.row[l] = corrected;

@@ -7,7 +7,6 @@
 #include "models/ImplicitViscosity.hpp"
 #include "models/PressureGradient.hpp"
 #include "models/Viscosity.hpp"
-#include "models/ViscousStress.hpp"
 #include "operators/MpsOperators.hpp"
 #include "output/ParticleIO.hpp"
 
