@@ -101,7 +101,7 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
     d.allowKeys({"reGradient", "reLaplacian", "gamma", "densityRelaxationTime", "freeSurface", "pressureGradient",
-                 "collision", "densitySmoothing", "surfaceTension", "compressibility", "viscosity", "particleShifting"});
+                 "collision", "densitySmoothing", "surfaceTension", "compressibility", "viscosity", "particleShifting", "sourceKernel"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -119,6 +119,8 @@ SchemeSettings readSchemes(const std::string& caseDir) {
         s.gamma = d.get("gamma", s.gamma);
         if (!(s.gamma >= 0 && s.gamma <= 1)) d.at("gamma").fail("expected a number in [0, 1]");
     }
+
+    s.sourceKernel = d.getChoice("sourceKernel", s.sourceKernel, {"eq9", "wendland"});
 
     const DictEntry fsRoot = d.optionalMap("freeSurface");
     fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});

@@ -65,6 +65,10 @@ struct SchemeSettings {
     // the number-density error per step, so a fixed gamma relaxes it with the time constant dt / gamma and the model
     // changes with the time step (README "The method as implemented").
     double densityRelaxationTime = 0;
+    // The kernel of the PPE source's divergence and number density (Eq. 10): eq9 (the paper's Eqs. 6 and 9) or
+    // wendland (a smooth kernel of the same radius, whose number density particle disorder does not bias;
+    // not in the paper, Kernel.hpp).
+    std::string sourceKernel = "eq9";
     // The gamma of Eq. (10) in a step of length dt.
     double gammaAt(double dt) const { return mixedSourceGamma(gamma, densityRelaxationTime, dt); }
     // Free-surface detection, documented in freeSurface.hpp

@@ -9,12 +9,28 @@ MMPS_HD double kernelWeight(double r, double re) {
     return r < re ? re / (0.85 * r + 0.15 * re) - 1.0 : 0.0;
 }
 
+// The smooth kernel of mpsSchemes sourceKernel: wendland (not in the paper): Wendland's C2 shape
+// (1 - q)^4 (1 + 4q), q = r/re, unnormalised (its lattice sum normalises it), and its slope dW/dr. Why: Eq. (9)
+// is steep near r = 0, so where particles lose their lattice order at a fixed volume (around a rising bubble) its
+// number density rises by Jensen's inequality and the PPE reads that as compression (doc/validation.md,
+// "risingBubble2D"); the flat top of this kernel keeps that bias an order of magnitude smaller.
+MMPS_HD double wendlandWeight(double r, double re) {
+    const double q = r / re, s = 1.0 - q;
+    return q < 1.0 ? s * s * s * s * (1.0 + 4.0 * q) : 0.0;
+}
+MMPS_HD double wendlandSlope(double r, double re) {
+    const double q = r / re, s = 1.0 - q;
+    return q < 1.0 ? -20.0 * q * s * s * s / re : 0.0;
+}
+
 // Constants of one kernel radius on the initial square/cubic lattice of spacing l0.
 struct LatticeConstants {
     double re = 0;      // kernel radius (m)
     double n0 = 0;      // initial particle number density, sum of W over the full lattice
     double lambda = 0;  // Eq. (8): sum W r^2 / sum W
     int neighbours = 0; // N0: lattice sites within re
+    double n0Wendland = 0;    // sum of wendlandWeight over the full lattice
+    double kappaWendland = 0; // -(1/D) sum r dW/dr of wendlandWeight: the divergence's normalisation
 };
 
 // Calls f(r, r^2) for every lattice site within re of an interior particle (initial square/cubic lattice of
@@ -42,6 +58,8 @@ inline LatticeConstants latticeConstants(int dimension, double spacing, double r
         const double w = kernelWeight(r, re);
         sumW += w, sumWr2 += w * r2;
         ++c.neighbours;
+        c.n0Wendland += wendlandWeight(r, re);
+        c.kappaWendland -= wendlandSlope(r, re) * r / double(dimension);
     });
     c.n0 = sumW;
     c.lambda = sumWr2 / sumW;

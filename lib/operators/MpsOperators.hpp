@@ -26,6 +26,30 @@ MMPS_HD double particleVolume(double cell, double n0, double n, bool onFreeSurfa
     return onFreeSurface ? cell : (n > 0 ? cell * n0 / n : 0.0);
 }
 
+// sourceKernel: wendland (not in the paper). The number density of the smooth kernel, sum_{j != i} W_s(r_ij).
+template <int D>
+MMPS_HD double wendlandNumberDensity(int i, const ParticleView<D>& p, double re) {
+    double n = 0;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double r) {
+        if (j != i) n += wendlandWeight(r, re);
+    });
+    return n;
+}
+
+// The divergence that this number density's rate of change implies: Dn_i/Dt = sum W_s'(r_ij) (u_j - u_i).r_ij/r_ij
+// = -kappa div u, kappa = -(1/D) sum r W_s'(r) over the lattice; exact for a linear field on the full lattice.
+// Because it is -(1/kappa) Dn_i/Dt, a velocity that keeps every particle's smooth number density keeps this
+// divergence at zero: the two parts of the mixed source (Eq. 10) measure the same compression.
+template <int D>
+MMPS_HD double wendlandDivergence(int i, const ParticleView<D>& p, const Vec<D>* u, double re, double kappa) {
+    double s = 0;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
+        if (j == i || r <= 0) return;
+        s += wendlandSlope(r, re) * dot(u[j] - u[i], d) / r;
+    });
+    return -s / kappa;
+}
+
 // Eq. (5): <grad phi>_i = D/n0 sum (phi_j - phi_i) r_ij / |r_ij|^2 W.
 template <int D, class Include>
 MMPS_HD Vec<D> gradient(int i, const ParticleView<D>& p, const double* phi, double re, double n0, Include include) {

@@ -24,6 +24,7 @@ struct MpsConstants {
     double l0 = 0;
     double reG = 0, n0G = 0;            // number density, gradient, divergence
     int neighboursG = 0;                // N0 at reG
+    double n0WendlandG = 0, kappaWendlandG = 0; // the smooth kernel's lattice sums at reG (sourceKernel: wendland)
     double reL = 0, n0L = 0, lambdaL = 0; // Laplacian
 };
 

@@ -64,6 +64,7 @@ std::string ActiveModels::describe() const {
         std::snprintf(buf, sizeof buf, ", gamma = dt / %g s in every step: densityRelaxationTime", densityRelaxationTime);
         s += buf;
     }
+    if (wendlandSource) s += ", divergence and number density of the Wendland kernel: sourceKernel, not the paper's";
     s += ")";
     add(compressible && !compressiblePaper, "compressible term (Eq. 11, mixed form)");
     add(compressible && compressiblePaper, "compressible term (Eq. 11, the paper's form)");
@@ -90,6 +91,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     const LatticeConstants kg = latticeConstants(D, l0, s_.schemes.reGradient * l0);
     const LatticeConstants kl = latticeConstants(D, l0, s_.schemes.reLaplacian * l0);
     c_.reG = kg.re, c_.n0G = kg.n0, c_.neighboursG = kg.neighbours;
+    c_.n0WendlandG = kg.n0Wendland, c_.kappaWendlandG = kg.kappaWendland;
     c_.reL = kl.re, c_.n0L = kl.n0, c_.lambdaL = kl.lambda;
 
     for (int k = 0; k < D; ++k) {
@@ -143,6 +145,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         if (phasePresent[k] && s_.physics.phases[k].compressible) models_.compressible = true;
     models_.compressiblePaper = s_.schemes.compressibleTerm == "paper";
     models_.densityRelaxationTime = s_.schemes.densityRelaxationTime;
+    models_.wendlandSource = s_.schemes.sourceKernel == "wendland";
     if (!models_.freeSurface && !models_.compressible)
         throw InputError("constant/physicalProperties", "phases", 0,
                          "the incompressible fluid fills the closed box, so its pressure level is undefined; "
@@ -236,6 +239,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.gamma = s_.schemes.gamma, d.densityRelaxationTime = s_.schemes.densityRelaxationTime;
     d.densitySelfWeight = s_.schemes.densitySelfWeight;
     d.mixedCompressibleTerm = s_.schemes.compressibleTerm == "mixed";
+    d.wendlandSource = models_.wendlandSource;
     d.surfaceCriterion = surfaceCriterion_, d.collisionParameters = collision_;
     d.table = surfaceTension_, d.surface = surfaceParameters_;
     for (const Phase& ph : s_.physics.phases) {
@@ -383,16 +387,14 @@ void SemiImplicitSolver<D>::assemblePressureEquation(const ParticleView<D>& v, d
     const bool detect = models_.freeSurface;
     const FreeSurfaceCriterion fs = surfaceCriterion_;
     const LaplaceJump jump = laplaceJump ? gradientScheme().jump : LaplaceJump{};
+    const bool wendland = models_.wendlandSource;
     cpu::forEachParticle(n, [&](int i) {
         n_[i] = mmps::numberDensity(i, v, c.reG, &neighbourCount_[i]);
         if (!carriesPressure(v.kind[i])) return;
         surface_[i] = detect && isFreeSurface(n_[i], neighbourCount_[i], c.n0G, c.neighboursG, fs);
         if (surface_[i]) return;
         inSystem_[i] = 1;
-        const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
-        // A p = b with A = -<(2/(rho_i+rho_j)) lap>: b = -(1-gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2)
-        source_[i] = -(1.0 - gamma) * div / dt + gamma * (n_[i] - c.n0G) / (c.n0G * dt * dt) +
-                     laplaceJumpSource(i, v, c, jump);
+        source_[i] = mixedSource(i, v, c, n_[i], gamma, dt, wendland) + laplaceJumpSource(i, v, c, jump);
     });
     const double* diagonal = nullptr;
     if (models_.compressible) {

@@ -42,6 +42,7 @@ struct ActiveModels {
     bool compressible = false;     // a compressible phase is present (Eq. 11)
     bool compressiblePaper = false; // compressibility.term: paper
     double densityRelaxationTime = 0; // mpsSchemes densityRelaxationTime: gamma of Eq. (10) = dt / it per step
+    bool wendlandSource = false;    // mpsSchemes sourceKernel: wendland (Eq. 10 with the smooth kernel)
     bool restPressure = false;      // compressibility.restState: equilibrium
     bool acousticDamping = false;   // compressibility.acousticDamping > 0
     std::string describe() const;

@@ -184,6 +184,19 @@ TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other, and t
     CHECK(s.gammaAt(0.1) == 1.0);
 }
 
+TEST_CASE("mpsSchemes: sourceKernel is eq9 (default) or wendland", "[unit][dictionary]") {
+    const std::string schemes = "system/mpsSchemes";
+    CHECK(contains(errorOf(schemes, "sourceKernel: wendlnd\n"),
+                   "key 'sourceKernel' (line 1): expected one of eq9, wendland, got 'wendlnd'"));
+    CHECK(errorOf(schemes, "sourceKernel: wendland\n").empty());
+    auto files = mmps::test::damBreakDictionaries();
+    CaseFixture plain(files);
+    CHECK(readCase(plain.dir()).schemes.sourceKernel == "eq9");
+    files[schemes] = "sourceKernel: wendland\n";
+    CaseFixture smooth(files);
+    CHECK(readCase(smooth.dir()).schemes.sourceKernel == "wendland");
+}
+
 TEST_CASE("mpsSchemes: viscosity.stress is laplacian (default) or full", "[unit][dictionary]") {
     const std::string schemes = "system/mpsSchemes";
     CHECK(contains(errorOf(schemes, "viscosity:\n  stress: ful\n"),

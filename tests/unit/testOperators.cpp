@@ -218,3 +218,116 @@ TEMPLATE_TEST_CASE_SIG("pressure gradient Eq. (12): corrective matrix exact for 
         CHECK(error(a) > 0.2);  // the one-sided sum that the correction is not trusted to amplify
     }
 }
+
+// sourceKernel: wendland (Kernel.hpp, MpsOperators.hpp): the smooth kernel's number density and divergence.
+namespace {
+// A ParticleView over the points x (all fluid), with its grid.
+template <int D>
+struct PointSet {
+    std::vector<Vec<D>> x;
+    std::vector<int> kind, phase;
+    std::vector<double> rho;
+    std::unique_ptr<CellGrid<D>> grid;
+    ParticleView<D> view;
+    PointSet(std::vector<Vec<D>> points, double cell) : x(std::move(points)) {
+        kind.assign(x.size(), fluidKind), phase.assign(x.size(), 0), rho.assign(x.size(), 1.0);
+        Vec<D> lo = x[0], hi = x[0];
+        for (const Vec<D>& p : x)
+            for (int k = 0; k < D; ++k) lo[k] = std::min(lo[k], p[k] - cell), hi[k] = std::max(hi[k], p[k] + cell);
+        grid = std::make_unique<CellGrid<D>>(lo, hi, cell);
+        grid->build(x);
+        view.n = int(x.size()), view.position = x.data(), view.kind = kind.data(), view.phase = phase.data();
+        view.rho = rho.data(), view.grid = grid->view();
+    }
+};
+} // namespace
+
+TEMPLATE_TEST_CASE_SIG("sourceKernel wendland: number density and divergence on analytic fields and lattices",
+                       "[unit][operators]", ((int D), D), 2, 3) {
+    const double l0 = 0.1;
+    const int m = D == 2 ? 25 : 13;
+    const double re = 3.1 * l0;
+    const LatticeConstants kg = latticeConstants(D, l0, re);
+    auto interior = [&](const Vec<D>& x) {
+        bool in = true;
+        for (int k = 0; k < D; ++k) in = in && x[k] > 4 * l0 && x[k] < (m - 5) * l0;
+        return in;
+    };
+
+    SECTION("regular lattice: n = n0 and a linear field's divergence exact") {
+        const double G[3][3] = {{0.7, -1.1, 0.4}, {0.9, -0.2, 0.5}, {-0.3, 0.6, 1.3}};
+        double trace = 0;
+        for (int k = 0; k < D; ++k) trace += G[k][k];
+        Lattice<D> lat(m, l0, re, 0.0);
+        std::vector<Vec<D>> u(lat.x.size());
+        for (std::size_t j = 0; j < lat.x.size(); ++j)
+            for (int a = 0; a < D; ++a) {
+                u[j][a] = 0;
+                for (int b = 0; b < D; ++b) u[j][a] += G[a][b] * lat.x[j][b];
+            }
+        const int i = lat.centre();
+        CHECK(wendlandNumberDensity(i, lat.view, re) == Approx(kg.n0Wendland).epsilon(1e-12));
+        CHECK(wendlandDivergence(i, lat.view, u.data(), re, kg.kappaWendland) == Approx(trace).epsilon(1e-10));
+        // kappa is the lattice form of -(1/D) int r W' dV = int W dV, the sum with the particle itself (W(0) = 1)
+        CHECK(kg.kappaWendland == Approx(kg.n0Wendland + 1.0).epsilon(0.02));
+    }
+    SECTION("its divergence is minus the rate of change of its number density over kappa, on any arrangement") {
+        Lattice<D> lat(m, l0, re, 0.25, 3);
+        std::mt19937 gen(5);
+        std::uniform_real_distribution<double> rnd(-1.0, 1.0);
+        std::vector<Vec<D>> u(lat.x.size());
+        for (auto& v : u)
+            for (int k = 0; k < D; ++k) v[k] = rnd(gen);
+        const double dt = 1e-7;
+        std::vector<double> div, before;
+        std::vector<int> ids;
+        double divRms = 0;
+        for (std::size_t i = 0; i < lat.x.size(); ++i)
+            if (interior(lat.x[i])) {
+                ids.push_back(int(i));
+                div.push_back(wendlandDivergence(int(i), lat.view, u.data(), re, kg.kappaWendland));
+                before.push_back(wendlandNumberDensity(int(i), lat.view, re));
+                divRms += div.back() * div.back();
+            }
+        REQUIRE(ids.size() > 20);
+        divRms = std::sqrt(divRms / double(ids.size()));
+        for (std::size_t j = 0; j < lat.x.size(); ++j) lat.x[j] += u[j] * dt;
+        lat.refresh();
+        double worst = 0;  // first order in dt: the error is O(dt |u| / l0) of the rms divergence
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+            const double rate = (wendlandNumberDensity(ids[k], lat.view, re) - before[k]) / dt;
+            worst = std::max(worst, std::abs(rate + kg.kappaWendland * div[k]) / (kg.kappaWendland * divRms));
+        }
+        CHECK(worst < 1e-4);
+    }
+    SECTION("another ordered packing at the same volume per particle: Eq. (9) reads a density change, Wendland not") {
+        // Hexagonal (2D) or face-centred cubic (3D) packing with the volume l0^D per particle. The number density
+        // of Eq. (9) depends on the arrangement (the reason for sourceKernel, doc/validation.md): the smooth
+        // kernel's does not, to 1e-3. (Uncorrelated random jitter biases both alike: it changes each particle's
+        // volume, and both sums leave the particle itself out.)
+        std::vector<Vec<D>> pts;
+        const int k = 9;
+        if constexpr (D == 2) {
+            const double a = l0 * std::sqrt(2.0 / std::sqrt(3.0));
+            for (int j = -k; j <= k; ++j)
+                for (int i = -k; i <= k; ++i) pts.push_back(Vec<D>{a * (i + 0.5 * (j & 1)), a * std::sqrt(3.0) / 2 * j});
+        } else {
+            const double a = l0 * std::cbrt(4.0);  // 4 particles per cubic cell
+            const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+            for (int c = -3; c <= 3; ++c)
+                for (int b = -3; b <= 3; ++b)
+                    for (int i = -3; i <= 3; ++i)
+                        for (const auto& e : basis) pts.push_back(Vec<D>{a * (i + e[0]), a * (b + e[1]), a * (c + e[2])});
+        }
+        int centre = 0;
+        for (std::size_t j = 0; j < pts.size(); ++j)
+            if (norm2(pts[j]) < norm2(pts[std::size_t(centre)])) centre = int(j);
+        PointSet<D> packing(pts, re);
+        const double eq9 = numberDensity(centre, packing.view, re) / kg.n0 - 1;
+        const double smooth = wendlandNumberDensity(centre, packing.view, re) / kg.n0Wendland - 1;
+        INFO("n/n0 - 1 on the packing: Eq. (9) " << eq9 << ", Wendland " << smooth);
+        CHECK(std::abs(eq9) > 3e-3);
+        CHECK(std::abs(smooth) < 1e-3);
+        CHECK(std::abs(smooth) < 0.1 * std::abs(eq9));
+    }
+}

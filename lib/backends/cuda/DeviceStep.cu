@@ -549,6 +549,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
         const double* rest = m.restPressure.size() ? m.restPressure.data() : nullptr;
         const double* tb = s.acousticDamping ? m.dampingTime.data() : nullptr;
         const LaplaceJump jump = m.laplaceJump();
+        const bool wendland = s.wendlandSource;
         forEachParticle(n, [=] __device__(int i) {
             nd[i] = numberDensity(i, v, c.reG, &count[i]);
             in[i] = 0, src[i] = 0;
@@ -563,9 +564,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             if (!carriesPressure(v.kind[i])) return;
             if (detect && isFreeSurface(nd[i], count[i], c.n0G, c.neighboursG, fs)) return;
             in[i] = 1;
-            const double div = divergence(i, v, v.velocity, c.reG, c.n0G, [](int) { return true; });
-            src[i] = -(1.0 - gamma) * div / dt + gamma * (nd[i] - c.n0G) / (c.n0G * dt * dt) +
-                     laplaceJumpSource(i, v, c, jump);
+            src[i] = mixedSource(i, v, c, nd[i], gamma, dt, wendland) + laplaceJumpSource(i, v, c, jump);
             // P^n (the PPE has not run yet) and the rest pressure: SemiImplicitSolver::assemblePressureEquation
             if (compressible)
                 src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +

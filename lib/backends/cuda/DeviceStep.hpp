@@ -38,6 +38,7 @@ struct DeviceStepSetup {
     ShiftingParameters shifting;
     double gamma = 0, densitySelfWeight = 0;
     double densityRelaxationTime = 0;  // > 0: gamma = dt / densityRelaxationTime per step (SchemeSettings::gammaAt)
+    bool wendlandSource = false;  // sourceKernel: wendland (mixedSource in models/PressureGradient.hpp)
     bool mixedCompressibleTerm = false;  // P^n carries 1 - gamma in the compressible term (SemiImplicitSolver::compressibleMemory)
     FreeSurfaceCriterion surfaceCriterion;
     CollisionParameters collisionParameters;
