@@ -6,7 +6,7 @@
 # on
 #   risingBubble2D     the template at l0 = 0.025 (the ctest's spacing), to t = 0.3
 #   hydrostaticTank2D  the template (l0 = 0.01), to t = 0.3
-#   risingBubble3D     the template at l0 = 0.0625 (the ctest's spacing), to t = 0.15
+#   risingBubble3D     the template at l0 = 0.0625 (d/l0 = 8), to t = 0.15
 # each REPEATS times (default 3), interleaved, one thread. Writes
 #   case,preconditioner,repeat,steps,mean_ppe_iterations,wall_time_s,ppe_solve_s,check
 # (check: the last row's largest particle speed of stability.csv; all solve to the same tolerance, so it agrees to

@@ -52,18 +52,18 @@ add_test(NAME squareDroplet3D COMMAND ${run} squareDroplet3D 0.04 system/control
 add_test(NAME risingBubble2D COMMAND ${run} risingBubble2D 0.025 --
          "y_c_3.rel_error<=0.02" "v_max1.rel_error<=0.08" "v_max2.rel_error<=0.06" "v_c_L1<=0.06"
          "area_change<=0.05")
-# Rising bubble 3D (Adelsberger case 2) at l0 = 0.0625 (d/l0 = 8, 23040 particles), to t = 1 (about 225 steps of
-# the capillary limit; 166 s on one core), against DROPS. Not to t = 3: at d/l0 = 8 the bubble sheds satellites
-# from t = 1.7 (9 contours at t = 3, y_c(3) -6.5 %), so y_c(3) would test the break-up, not the rise.
-# The template: both phases compressible from the hydrostatic rest state, acoustic damping 1, mixed form of Eq. (11),
-# particles 1e-3 l0 off the lattice. Measured (217 s, 2 threads): y_c(1) -2.7 %, v_max -0.8 % (its time -4.1 %),
-# rise-velocity L1 4.9 %, sphericity(1) +0.5 % (L1 0.7 %), one bubble, contour volume within 2.6 %; on the exact
-# lattice -3.3 %, -1.4 %, 6.2 %, +0.9 %, 1.1 %. With the gas alone compressible (three runs) y_c(1) -2.5 to -2.8 %, v_max
-# +3.1 to +4.5 % with its time +37 %, L1 5.2-5.4 %, and the contour volume fell 10.7-11.6 %.
+# Rising bubble 3D (Adelsberger case 2) at l0 = 0.05 (d/l0 = 10), to t = 1 (about 300 steps of the capillary
+# limit), against DROPS. Not to t = 3: at d/l0 = 8-12.5 the bubble sheds satellites from t = 1.5-1.7, so y_c(3) would
+# test the break-up, not the rise. Not at d/l0 = 8 (l0 = 0.0625) any more: with the template's full viscous stress
+# (viscosity.stress: full) that spacing gives y_c(1) -3.5 %, v_max -4.6 % (a plateau to t = 0.86), L1 7.2 % and
+# sphericity(1) +3.6 %, the sphericity outside its limit; at d/l0 = 10 the stress is resolved as at the template's
+# spacing. Measured at l0 = 0.05 (685 s on one thread beside a 2-thread run, 2026-12-20): y_c(1) -2.8 %, v_max
+# -3.0 % (its time +15 %: the peak is flat, 0.355-0.359 over t = 0.5-0.8), rise-velocity L1 4.8 %, sphericity(1)
+# -1.2 % (L1 1.1 %), one bubble, contour volume within 1.3 %.
 # Limits: y_c(1) 5 %, v_max 8 %, L1 8 %, sphericity 3 % (L1 2 %): room for the particle noise of the rise velocity
 # (rms 0.005-0.01 m/s about dy_c/dt), which moves the peak by a few per cent from one setting to the next; the
-# volume 3 % (the issue's 2 % is for the default spacing; this is d/l0 = 8).
-add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.0625 system/controlDict:endTime=1.0 --
+# volume 3 % (the issue's 2 % is for the default spacing).
+add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.05 system/controlDict:endTime=1.0 --
          "y_c_end.rel_error<=0.05" "v_max.rel_error<=0.08" "v_c_L1<=0.08" "sphericity_end.rel_error<=0.03"
          "sphericity_L1<=0.02" "bubbles_end>=1" "bubbles_end<=1" "volume_change<=0.03")
 # Bubble swarm 3D (27 bubbles, Bo = 12.5) at l0 = 0.9 mm (R/l0 = 1.7, 132800 particles) for 0.02 s (10 steps, 170 s
@@ -94,7 +94,7 @@ add_test(NAME taylorGreen2D COMMAND ${run} taylorGreen2D 0.02 system/controlDict
 set_tests_properties(hydrostaticTank2D hydrostaticTank3D damBreak2D squareDroplet2D squareDroplet3D risingBubble2D risingBubble3D bubbleSwarm3D bubbleSwarm2D taylorGreen2D PROPERTIES LABELS validation TIMEOUT 900)
 # The 3D droplet takes 569 s on a quiet 2-core machine, more with another run beside it. The 2D bubble takes
 # 193 s on one quiet thread, but 900 s were not enough with three other runs on the machine (session 14).
-set_tests_properties(squareDroplet3D risingBubble2D PROPERTIES TIMEOUT 1500)
+set_tests_properties(squareDroplet3D risingBubble2D risingBubble3D PROPERTIES TIMEOUT 1500)
 
 # Stiff settings (label "stability"; ./Alltest runs them, ./Alltest --stability only them): each run
 # must reach its end time (no NaN, no particle lost), converge the PPE in every step and keep every phase's
@@ -140,8 +140,9 @@ set_tests_properties(gpuCompare PROPERTIES LABELS gpu TIMEOUT 900 SKIP_RETURN_CO
 
 # Under ./Alltest the tests run side by side (ctest -j, one thread each): the longest start first, so that the
 # suite is not left waiting on one of them at the end. COST: about the seconds each takes on one thread.
+set_tests_properties(risingBubble3D PROPERTIES COST 700)
 set_tests_properties(squareDroplet3D PROPERTIES COST 500)
-set_tests_properties(risingBubble2D risingBubble3D stabilityHighRe PROPERTIES COST 350)
+set_tests_properties(risingBubble2D stabilityHighRe PROPERTIES COST 350)
 set_tests_properties(hydrostaticTank3D bubbleSwarm3D PROPERTIES COST 150)
 set_tests_properties(squareDroplet2D bubbleSwarm2D stokesDrop PROPERTIES COST 50)
 # The restart test runs on 2 threads (its bit-for-bit comparisons include the parallel reductions): it takes two
