@@ -12,8 +12,9 @@ MMPS_HD double kernelWeight(double r, double re) {
 // The smooth kernel of mpsSchemes sourceKernel: wendland (not in the paper): Wendland's C2 shape
 // (1 - q)^4 (1 + 4q), q = r/re, unnormalised (its lattice sum normalises it), and its slope dW/dr. Why: Eq. (9)
 // is steep near r = 0, so where particles lose their lattice order at a fixed volume (around a rising bubble) its
-// number density rises by Jensen's inequality and the PPE reads that as compression (doc/validation.md,
-// "risingBubble2D"); the flat top of this kernel keeps that bias an order of magnitude smaller.
+// number density depends on the arrangement at a fixed volume and the PPE reads disorder as compression
+// (doc/validation.md, "The PPE source's kernel"); this kernel's flat top keeps that dependence 100 times smaller
+// (a hexagonal packing: +0.69 % with Eq. 9, -0.004 % with this one).
 MMPS_HD double wendlandWeight(double r, double re) {
     const double q = r / re, s = 1.0 - q;
     return q < 1.0 ? s * s * s * s * (1.0 + 4.0 * q) : 0.0;

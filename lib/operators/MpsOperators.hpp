@@ -26,28 +26,25 @@ MMPS_HD double particleVolume(double cell, double n0, double n, bool onFreeSurfa
     return onFreeSurface ? cell : (n > 0 ? cell * n0 / n : 0.0);
 }
 
-// sourceKernel: wendland (not in the paper). The number density of the smooth kernel, sum_{j != i} W_s(r_ij).
+// sourceKernel: wendland (not in the paper): the smooth kernel's number density n_i = sum_{j != i} W_s(r_ij) and,
+// in the same neighbour pass, the divergence its rate of change implies:
+// Dn_i/Dt = sum W_s'(r_ij) (u_j - u_i).r_ij/r_ij = -kappa div u, kappa = -(1/D) sum r W_s'(r) over the lattice;
+// exact for a linear field on the full lattice. Because it is -(1/kappa) Dn_i/Dt, a velocity that keeps every
+// particle's smooth number density keeps this divergence at zero: the two parts of the mixed source (Eq. 10)
+// measure the same compression. With u null only n is summed.
+struct WendlandSums {
+    double n = 0, div = 0;
+};
 template <int D>
-MMPS_HD double wendlandNumberDensity(int i, const ParticleView<D>& p, double re) {
-    double n = 0;
-    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double r) {
-        if (j != i) n += wendlandWeight(r, re);
-    });
-    return n;
-}
-
-// The divergence that this number density's rate of change implies: Dn_i/Dt = sum W_s'(r_ij) (u_j - u_i).r_ij/r_ij
-// = -kappa div u, kappa = -(1/D) sum r W_s'(r) over the lattice; exact for a linear field on the full lattice.
-// Because it is -(1/kappa) Dn_i/Dt, a velocity that keeps every particle's smooth number density keeps this
-// divergence at zero: the two parts of the mixed source (Eq. 10) measure the same compression.
-template <int D>
-MMPS_HD double wendlandDivergence(int i, const ParticleView<D>& p, const Vec<D>* u, double re, double kappa) {
-    double s = 0;
+MMPS_HD WendlandSums wendlandSums(int i, const ParticleView<D>& p, const Vec<D>* u, double re, double kappa) {
+    WendlandSums w;
     p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>& d, double r) {
-        if (j == i || r <= 0) return;
-        s += wendlandSlope(r, re) * dot(u[j] - u[i], d) / r;
+        if (j == i) return;
+        w.n += wendlandWeight(r, re);
+        if (u && r > 0) w.div += wendlandSlope(r, re) * dot(u[j] - u[i], d) / r;
     });
-    return -s / kappa;
+    w.div = -w.div / kappa;
+    return w;
 }
 
 // Eq. (5): <grad phi>_i = D/n0 sum (phi_j - phi_i) r_ij / |r_ij|^2 W.

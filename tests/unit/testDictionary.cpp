@@ -184,28 +184,34 @@ TEST_CASE("mpsSchemes: gamma and densityRelaxationTime exclude each other, and t
     CHECK(s.gammaAt(0.1) == 1.0);
 }
 
-TEST_CASE("mpsSchemes: sourceKernel is eq9 (default) or wendland", "[unit][dictionary]") {
+namespace {
+// A choice key of system/mpsSchemes: a misspelt value is an error naming the key and its choices; the default
+// applies without the key and `chosen` (a dictionary text setting the other choice) reads back.
+template <class Field>
+void checkSchemeChoice(const std::string& misspelt, const std::string& expectedError, const std::string& chosen,
+                       Field field, const std::string& defaultValue, const std::string& chosenValue) {
     const std::string schemes = "system/mpsSchemes";
-    CHECK(contains(errorOf(schemes, "sourceKernel: wendlnd\n"),
-                   "key 'sourceKernel' (line 1): expected one of eq9, wendland, got 'wendlnd'"));
-    CHECK(errorOf(schemes, "sourceKernel: wendland\n").empty());
+    CHECK(contains(errorOf(schemes, misspelt), expectedError));
+    CHECK(errorOf(schemes, chosen).empty());
     auto files = mmps::test::damBreakDictionaries();
     CaseFixture plain(files);
-    CHECK(readCase(plain.dir()).schemes.sourceKernel == "eq9");
-    files[schemes] = "sourceKernel: wendland\n";
-    CaseFixture smooth(files);
-    CHECK(readCase(smooth.dir()).schemes.sourceKernel == "wendland");
+    CHECK(field(readCase(plain.dir()).schemes) == defaultValue);
+    files[schemes] = chosen;
+    CaseFixture set(files);
+    CHECK(field(readCase(set.dir()).schemes) == chosenValue);
+}
+} // namespace
+
+TEST_CASE("mpsSchemes: sourceKernel is eq9 (default) or wendland", "[unit][dictionary]") {
+    checkSchemeChoice("sourceKernel: wendlnd\n",
+                      "key 'sourceKernel' (line 1): expected one of eq9, wendland, got 'wendlnd'",
+                      "sourceKernel: wendland\n", [](const SchemeSettings& s) { return s.sourceKernel; }, "eq9",
+                      "wendland");
 }
 
 TEST_CASE("mpsSchemes: viscosity.stress is laplacian (default) or full", "[unit][dictionary]") {
-    const std::string schemes = "system/mpsSchemes";
-    CHECK(contains(errorOf(schemes, "viscosity:\n  stress: ful\n"),
-                   "key 'viscosity.stress' (line 2): expected one of laplacian, full, got 'ful'"));
-    CHECK(errorOf(schemes, "viscosity:\n  stress: full\n").empty());
-    auto files = mmps::test::damBreakDictionaries();
-    CaseFixture plain(files);
-    CHECK(readCase(plain.dir()).schemes.viscosityStress == "laplacian");
-    files[schemes] = "viscosity:\n  stress: full\n";
-    CaseFixture full(files);
-    CHECK(readCase(full.dir()).schemes.viscosityStress == "full");
+    checkSchemeChoice("viscosity:\n  stress: ful\n",
+                      "key 'viscosity.stress' (line 2): expected one of laplacian, full, got 'ful'",
+                      "viscosity:\n  stress: full\n", [](const SchemeSettings& s) { return s.viscosityStress; },
+                      "laplacian", "full");
 }

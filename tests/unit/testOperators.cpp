@@ -266,8 +266,8 @@ TEMPLATE_TEST_CASE_SIG("sourceKernel wendland: number density and divergence on 
                 for (int b = 0; b < D; ++b) u[j][a] += G[a][b] * lat.x[j][b];
             }
         const int i = lat.centre();
-        CHECK(wendlandNumberDensity(i, lat.view, re) == Approx(kg.n0Wendland).epsilon(1e-12));
-        CHECK(wendlandDivergence(i, lat.view, u.data(), re, kg.kappaWendland) == Approx(trace).epsilon(1e-10));
+        CHECK(wendlandSums<D>(i, lat.view, nullptr, re, kg.kappaWendland).n == Approx(kg.n0Wendland).epsilon(1e-12));
+        CHECK(wendlandSums(i, lat.view, u.data(), re, kg.kappaWendland).div == Approx(trace).epsilon(1e-10));
         // kappa is the lattice form of -(1/D) int r W' dV = int W dV, the sum with the particle itself (W(0) = 1)
         CHECK(kg.kappaWendland == Approx(kg.n0Wendland + 1.0).epsilon(0.02));
     }
@@ -285,8 +285,9 @@ TEMPLATE_TEST_CASE_SIG("sourceKernel wendland: number density and divergence on 
         for (std::size_t i = 0; i < lat.x.size(); ++i)
             if (interior(lat.x[i])) {
                 ids.push_back(int(i));
-                div.push_back(wendlandDivergence(int(i), lat.view, u.data(), re, kg.kappaWendland));
-                before.push_back(wendlandNumberDensity(int(i), lat.view, re));
+                const WendlandSums w = wendlandSums(int(i), lat.view, u.data(), re, kg.kappaWendland);
+                div.push_back(w.div);
+                before.push_back(w.n);
                 divRms += div.back() * div.back();
             }
         REQUIRE(ids.size() > 20);
@@ -295,7 +296,7 @@ TEMPLATE_TEST_CASE_SIG("sourceKernel wendland: number density and divergence on 
         lat.refresh();
         double worst = 0;  // first order in dt: the error is O(dt |u| / l0) of the rms divergence
         for (std::size_t k = 0; k < ids.size(); ++k) {
-            const double rate = (wendlandNumberDensity(ids[k], lat.view, re) - before[k]) / dt;
+            const double rate = (wendlandSums<D>(ids[k], lat.view, nullptr, re, kg.kappaWendland).n - before[k]) / dt;
             worst = std::max(worst, std::abs(rate + kg.kappaWendland * div[k]) / (kg.kappaWendland * divRms));
         }
         CHECK(worst < 1e-4);
@@ -324,7 +325,7 @@ TEMPLATE_TEST_CASE_SIG("sourceKernel wendland: number density and divergence on 
             if (norm2(pts[j]) < norm2(pts[std::size_t(centre)])) centre = int(j);
         PointSet<D> packing(pts, re);
         const double eq9 = numberDensity(centre, packing.view, re) / kg.n0 - 1;
-        const double smooth = wendlandNumberDensity(centre, packing.view, re) / kg.n0Wendland - 1;
+        const double smooth = wendlandSums<D>(centre, packing.view, nullptr, re, kg.kappaWendland).n / kg.n0Wendland - 1;
         INFO("n/n0 - 1 on the packing: Eq. (9) " << eq9 << ", Wendland " << smooth);
         CHECK(std::abs(eq9) > 3e-3);
         CHECK(std::abs(smooth) < 1e-3);
