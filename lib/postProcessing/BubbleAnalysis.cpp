@@ -1,5 +1,6 @@
 #include "postProcessing/BubbleAnalysis.hpp"
 
+#include "core/Error.hpp"
 #include "neighbours/CellGrid.hpp"
 
 #include <vtkAppendPolyData.h>
@@ -14,8 +15,10 @@
 #include <vtkPointData.h>
 #include <vtkStripper.h>
 #include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <numeric>
 
@@ -329,11 +332,23 @@ vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<D>>& bubb
     return out;
 }
 
+template <int D>
+void writeInterfaces(const std::string& path, const std::vector<Bubble<D>>& bubbles) {
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(mergedInterfaces(bubbles));
+    writer->SetDataModeToBinary();
+    if (!writer->Write()) throw SolverError("cannot write " + path);
+}
+
 template std::vector<Bubble<2>> findBubbles(const ParticleSet<2>&, double, const Vec<2>&, const BubbleSettings&);
 template std::vector<Bubble<3>> findBubbles(const ParticleSet<3>&, double, const Vec<3>&, const BubbleSettings&);
 template class BubbleTracker<2>;
 template class BubbleTracker<3>;
 template vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<2>>&);
 template vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<3>>&);
+template void writeInterfaces(const std::string&, const std::vector<Bubble<2>>&);
+template void writeInterfaces(const std::string&, const std::vector<Bubble<3>>&);
 
 } // namespace mmps

@@ -65,4 +65,9 @@ private:
 template <int D>
 vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<D>>& bubbles);
 
+// Writes mergedInterfaces(bubbles) to the binary VTK polydata file `path` (its folder is created); a SolverError
+// naming the file if it cannot be written.
+template <int D>
+void writeInterfaces(const std::string& path, const std::vector<Bubble<D>>& bubbles);
+
 } // namespace mmps

@@ -3,8 +3,6 @@
 #include "core/Error.hpp"
 #include "output/ParticleIO.hpp"
 
-#include <vtkNew.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -106,13 +104,7 @@ void InRunFunction<D>::execute(const ParticleSet<D>& ps, double time, bool write
     }
     if (!out) throw SolverError("cannot write " + file.string());
     if (writeInterface && f_.type == "bubbles") {
-        const fs::path dir = fs::path(caseDir_) / "postProcessing" / f_.name / timeName(time);
-        fs::create_directories(dir);
-        vtkNew<vtkXMLPolyDataWriter> writer;
-        writer->SetFileName((dir / "interface.vtp").string().c_str());
-        writer->SetInputData(mergedInterfaces(bubbles));
-        writer->SetDataModeToBinary();
-        if (!writer->Write()) throw SolverError("cannot write " + (dir / "interface.vtp").string());
+        writeInterfaces<D>((fs::path(caseDir_) / "postProcessing" / f_.name / timeName(time) / "interface.vtp").string(), bubbles);
     }
     // The next evaluation: the first multiple of the interval after this time.
     next_ = (std::floor(time / f_.interval + 1e-6) + 1) * f_.interval;

@@ -7,8 +7,6 @@
 #include "output/ParticleIO.hpp"
 #include "postProcessing/FunctionObjects.hpp"
 
-#include <vtkNew.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
 #include <cstdio>
@@ -41,13 +39,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
         auto bubbles = findBubbles<D>(ps, l0, up, s);
         tracker.assign(bubbles);
         csv << bubblesCsvRows<D>(t, bubbles);
-        const fs::path dir = pp / "bubbles" / name;
-        fs::create_directories(dir);
-        vtkNew<vtkXMLPolyDataWriter> writer;
-        writer->SetFileName((dir / "interface.vtp").string().c_str());
-        writer->SetInputData(mergedInterfaces(bubbles));
-        writer->SetDataModeToBinary();
-        if (!writer->Write()) throw SolverError("cannot write " + (dir / "interface.vtp").string());
+        writeInterfaces<D>((pp / "bubbles" / name / "interface.vtp").string(), bubbles);
         if (bubbles.empty()) std::printf("  t = %-10s no bubble\n", name.c_str());
         else
             std::printf("  t = %-10s %zu bubble%s; bubble %d: volume %.6g, centroid height %.6g, circularity %.4f\n",
