@@ -36,12 +36,13 @@ foreach(lib cholmod amd colamd camd ccolamd suitesparseconfig)
   list(APPEND SUITESPARSE_LIBRARIES ${SUITESPARSE_${lib}})
 endforeach()
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE MMPS_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MMPS_GIT_REVISION)
-  set(MMPS_GIT_REVISION "unknown")
-endif()
-configure_file(lib/core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
+# The git revision in every log, taken at each build (not only at configure time: a build after a new commit
+# would otherwise print the revision it was configured at); the header is rewritten only when it changes.
+set(MMPS_VERSION_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -DIN=${CMAKE_SOURCE_DIR}/lib/core/Version.hpp.in -DOUT=${CMAKE_BINARY_DIR}/generated/core/Version.hpp)
+execute_process(COMMAND ${CMAKE_COMMAND} ${MMPS_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/etc/writeVersion.cmake)
+add_custom_target(mmpsVersion ALL COMMAND ${CMAKE_COMMAND} ${MMPS_VERSION_ARGS} -P ${CMAKE_SOURCE_DIR}/etc/writeVersion.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/core/Version.hpp COMMENT "git revision for the logs")
 
 # The CUDA backend, where nvcc is found (lib/backends/cuda). Left out of the sanitizer and fuzzer builds,
 # which instrument the host code only.

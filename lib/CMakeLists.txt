@@ -16,6 +16,7 @@ add_library(mmpsLib
   timeStepping/SemiImplicitSolver.cpp
   timeStepping/StabilityMonitor.cpp
 )
+add_dependencies(mmpsLib mmpsVersion)  # the git revision header (CMakeLists.txt at the top)
 target_include_directories(mmpsLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated
                                    PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(mmpsLib PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp ${VTK_LIBRARIES}

@@ -5,6 +5,7 @@
 #include "core/Log.hpp"
 #include "output/ParticleIO.hpp"
 #include "output/RunState.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "backends/cuda/DeviceStep.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
@@ -54,6 +55,7 @@ int solve(const CaseSettings& s) {
     const auto [startName, nameTime] = startDirectory(s);
     const fs::path startDir = fs::path(s.caseDir) / startName;
     ParticleSet<D> ps = readParticles<D>((startDir / "particles.vtu").string());
+    checkParticlesMatchCase<D>(ps, s.generate, s.schemes, s.physics, startName + "/particles.vtu");
     RunState state;
     const bool restart = readRunState(startDir.string(), state);
     // The exact time of the state (a directory name keeps 6 digits: 0.1576 for 0.15760000123).
@@ -88,11 +90,16 @@ int solve(const CaseSettings& s) {
 
 int main(int argc, char** argv) {
     return runApplication("mmpsSolver", [&] {
-        Arguments args(argc, argv, {"-case"}, {}, "[-case DIR]");
+        Arguments args(argc, argv, {"-case"}, {"-checkDictionaries"}, "[-case DIR] [-checkDictionaries]");
         const std::string caseDir = args.caseDir();
         printHeader("mmpsSolver", caseDir);
         // Read and check every dictionary (defaults go to the log) before anything is written.
         CaseSettings s = readCase(caseDir);
+        // -checkDictionaries: only that (Allrun's cleanCase runs it before it removes any result).
+        if (args.has("-checkDictionaries")) {
+            std::printf("  the dictionaries of %s are valid\n", caseDir.c_str());
+            return 0;
+        }
         // backend: cuda needs a device; auto takes one where present and says which.
         std::string device;
         const bool gpu = s.control.backend != "cpu" && cuda::deviceAvailable(device);

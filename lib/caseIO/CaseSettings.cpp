@@ -91,6 +91,10 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
                 if ((k == 0 ? pair.phaseA : pair.phaseB) < 0)
                     between[k].fail("unknown phase '" + between[k].asString() + "'; phases are listed under 'phases'");
             if (pair.phaseA == pair.phaseB) between.fail("expected two different phases");
+            for (const SurfaceTensionPair& q : p.surfaceTension)
+                if ((q.phaseA == pair.phaseA && q.phaseB == pair.phaseB) || (q.phaseA == pair.phaseB && q.phaseB == pair.phaseA))
+                    between.fail("the pair [" + between[0].asString() + ", " + between[1].asString() +
+                                 "] has a sigma already (an earlier entry of the list); give each pair once");
             pair.sigma = nonNegative(e, "sigma");
             p.surfaceTension.push_back(pair);
         }

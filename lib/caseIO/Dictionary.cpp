@@ -9,17 +9,18 @@
 
 namespace mmps {
 
+std::string formatNumber(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+
 namespace {
 std::string shown(const YAML::Node& n) {
     if (!n.IsDefined() || n.IsNull()) return "nothing";
     if (n.IsScalar()) return "'" + n.Scalar() + "'";
     if (n.IsSequence()) return "a list";
     return "a dictionary";
-}
-std::string formatNumber(double x) {
-    std::ostringstream s;
-    s << x;
-    return s.str();
 }
 // YAML keeps both entries of a key written twice in one map and lookups return the first, so the second (often
 // the user's edit at the end of a file) would be ignored without a word: an input error instead.

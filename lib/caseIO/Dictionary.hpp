@@ -69,6 +69,9 @@ private:
 // Loads `caseDir/relPath`; a missing file or a YAML syntax error is an InputError.
 DictEntry readDictionary(const std::string& caseDir, const std::string& relPath);
 
+// A number as the messages show it (6 significant digits, as std::ostream does).
+std::string formatNumber(double x);
+
 // Edit distance, for "did you mean" hints.
 int editDistance(const std::string& a, const std::string& b);
 

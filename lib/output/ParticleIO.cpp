@@ -10,6 +10,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -63,6 +64,56 @@ vtkSmartPointer<vtkDoubleArray> vectorArray(const char* name, const std::vector<
     return a;
 }
 
+void writeStamp(vtkFieldData* fd, const GenerationStamp& g) {
+    if (!(g.spacing > 0)) return;
+    auto doubles = [&](const char* name, const std::vector<double>& v) {
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(name);
+        for (double x : v) a->InsertNextValue(x);
+        fd->AddArray(a);
+    };
+    doubles("spacing", {g.spacing});
+    doubles("domainMin", g.domainMin), doubles("domainMax", g.domainMax);
+    vtkNew<vtkIntArray> layers;
+    layers->SetName("wallLayers");
+    layers->InsertNextValue(g.wallLayers);
+    fd->AddArray(layers);
+    // The names as bytes, each closed by a newline: a string array would be ParaView's choice, but meshio (the
+    // Python post-processing's reader) cannot read one.
+    vtkNew<vtkUnsignedCharArray> phases;
+    phases->SetName("phaseNames");
+    for (const auto& name : g.phases) {
+        for (char c : name) phases->InsertNextValue(static_cast<unsigned char>(c));
+        phases->InsertNextValue('\n');
+    }
+    fd->AddArray(phases);
+}
+
+// The stamp of a file that has one (all of its arrays; a partial stamp is a corrupt file).
+GenerationStamp readStamp(vtkFieldData* fd, const std::string& file) {
+    GenerationStamp g;
+    vtkDataArray* spacing = fd->GetArray("spacing");
+    if (!spacing) return g;
+    vtkDataArray *lo = fd->GetArray("domainMin"), *hi = fd->GetArray("domainMax"), *layers = fd->GetArray("wallLayers");
+    vtkDataArray* phases = fd->GetArray("phaseNames");
+    if (!lo || !hi || !layers || !phases || spacing->GetNumberOfTuples() != 1 || layers->GetNumberOfTuples() != 1 ||
+        lo->GetNumberOfTuples() != hi->GetNumberOfTuples())
+        throw InputError(file, "spacing", 0, "field data 'spacing', 'domainMin', 'domainMax', 'wallLayers' and "
+                                             "'phaseNames' are incomplete; the file is corrupt: run mmpsGenerate again");
+    g.spacing = spacing->GetTuple1(0);
+    for (vtkIdType k = 0; k < lo->GetNumberOfTuples(); ++k) g.domainMin.push_back(lo->GetTuple1(k)), g.domainMax.push_back(hi->GetTuple1(k));
+    g.wallLayers = int(layers->GetTuple1(0));
+    std::string name;
+    for (vtkIdType k = 0; k < phases->GetNumberOfTuples(); ++k) {
+        const char c = char(int(phases->GetTuple1(k)));
+        if (c == '\n') g.phases.push_back(name), name.clear();
+        else name += c;
+    }
+    if (!(g.spacing > 0) || !std::isfinite(g.spacing))
+        throw InputError(file, "spacing", 0, "field data 'spacing' is not a positive number; the file is corrupt");
+    return g;
+}
+
 } // namespace
 
 template <int D>
@@ -111,6 +162,7 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
     dim->SetName("dimension");
     dim->InsertNextValue(D);
     grid->GetFieldData()->AddArray(dim);
+    writeStamp(grid->GetFieldData(), ps.generated);
 
     const std::string tmp = file + ".tmp";
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
@@ -294,25 +346,36 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
     vtkDataArray *velocity = array("velocity", 3), *pressure = array("pressure", 1);
     ParticleSet<D> ps;
     ps.resize(std::size_t(n));
+    // A NaN or Inf in the state would surface steps later as a particle "leaving the domain" or a diverged PPE.
+    auto finite = [&](const char* name, vtkIdType i, double v) {
+        if (!std::isfinite(v))
+            throw InputError(file, name, 0, "particle id " + std::to_string(ps.id[i]) + " (point " + std::to_string(i) +
+                                                ") has a non-finite value; the file is corrupt: write it again with "
+                                                "mmpsGenerate, or start from another time directory");
+        return v;
+    };
     for (vtkIdType i = 0; i < n; ++i) {
         double x[3], u[3];
         grid->GetPoint(i, x);
         velocity->GetTuple(i, u);
-        for (int k = 0; k < D; ++k) ps.position[i][k] = x[k], ps.velocity[i][k] = u[k];
         ps.id[i] = std::int64_t(id->GetTuple1(i));
+        for (int k = 0; k < D; ++k) ps.position[i][k] = finite("Points", i, x[k]), ps.velocity[i][k] = finite("velocity", i, u[k]);
         ps.phase[i] = int(phase->GetTuple1(i));
         ps.kind[i] = int(kind->GetTuple1(i));
-        ps.pressure[i] = pressure->GetTuple1(i);
+        ps.pressure[i] = finite("pressure", i, pressure->GetTuple1(i));
         if (ps.kind[i] < 0 || ps.kind[i] > 2)
             throw InputError(file, "kind", 0, "particle " + std::to_string(ps.id[i]) + " has kind " +
                                                   std::to_string(ps.kind[i]) + "; expected 0, 1 or 2");
     }
+    {  // ids are what restarts, tracking and the bubbles' histories follow
+        std::vector<std::int64_t> ids = ps.id;
+        std::sort(ids.begin(), ids.end());
+        const auto twice = std::adjacent_find(ids.begin(), ids.end());
+        if (twice != ids.end())
+            throw InputError(file, "id", 0, "particle id " + std::to_string(*twice) + " is given to more than one "
+                                            "particle; ids must be unique (write the file again with mmpsGenerate)");
+    }
     // The optional arrays that a restart continues from (restState: equilibrium, viscosity.pressurePredictor).
-    auto finite = [&](const char* name, vtkIdType i, double v) {
-        if (!std::isfinite(v))
-            throw InputError(file, name, 0, "particle " + std::to_string(ps.id[i]) + " has a non-finite value; the file is corrupt");
-        return v;
-    };
     if (pd->GetArray("restPressure")) {
         vtkDataArray* rest = array("restPressure", 1);
         ps.restPressure.resize(std::size_t(n));
@@ -335,6 +398,7 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
         t = a->GetTuple1(0);
     }
     if (time) *time = t;
+    ps.generated = readStamp(grid->GetFieldData(), file);
     return ps;
 }
 

@@ -5,12 +5,23 @@
 #include "core/Vec.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace mmps {
 
 // kind: what a particle is. Walls carry pressure; dummies only complete the number density.
 enum Kind : int { fluidKind = 0, wallKind = 1, dummyKind = 2 };
+
+// What mmpsGenerate made the particles from (field data of particles.vtu, carried by every later time): the
+// solver checks it against the case's dictionaries, so that particles of another spacing, domain or phase list
+// are not run with them. spacing 0: not recorded (a file from before 2026-12-21, or written by hand).
+struct GenerationStamp {
+    double spacing = 0;
+    std::vector<double> domainMin, domainMax;
+    int wallLayers = 0;               // one wall layer plus the dummy layers
+    std::vector<std::string> phases;  // constant/physicalProperties phase names, in order (a particle's phase index)
+};
 
 template <int D>
 struct ParticleSet {
@@ -26,6 +37,7 @@ struct ParticleSet {
     // The last step's pressure acceleration -(1/rho) grad P (Eq. 12), which the next implicit viscous solve
     // carries (mpsSchemes viscosity.pressurePredictor); empty when the case does not use it.
     std::vector<Vec<D>> pressureAcceleration;
+    GenerationStamp generated;
 
     std::size_t size() const { return position.size(); }
 

@@ -1,5 +1,7 @@
 #include "preprocessing/ParticleGenerator.hpp"
 
+#include "caseIO/Dictionary.hpp"
+#include "core/Error.hpp"
 #include "core/Log.hpp"
 
 #include <cmath>
@@ -14,6 +16,9 @@ LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s) {
     b.spacing = g.spacing;
     for (int k = 0; k < g.dimension; ++k) {
         const double L = g.domainMax[k] - g.domainMin[k];
+        if (!(L / g.spacing < 1e8))  // the lattice's indices are ints; no machine holds such a lattice anyway
+            throw InputError("system/generateDict", "spacing", 0, "spacing " + formatNumber(g.spacing) + " puts " +
+                                 formatNumber(L / g.spacing) + " particles along " + "xyz"[k] + "; use a coarser spacing");
         b.cells[k] = std::max(1, int(std::lround(L / g.spacing)));
         b.lower[k] = g.domainMin[k];
         b.upper[k] = g.domainMin[k] + b.cells[k] * g.spacing;
@@ -106,6 +111,76 @@ ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& bo
     return ps;
 }
 
+GenerationStamp generationStamp(const GenerateSettings& g, const LatticeBox& box, const PhysicalProperties& phys) {
+    GenerationStamp st;
+    st.spacing = g.spacing;
+    st.domainMin = g.domainMin, st.domainMax = g.domainMax;
+    st.wallLayers = box.wallLayers;
+    for (const Phase& p : phys.phases) st.phases.push_back(p.name);
+    return st;
+}
+
+namespace {
+std::string listText(const std::vector<double>& v) {
+    std::string t = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) t += (k ? ", " : "") + formatNumber(v[k]);
+    return t + "]";
+}
+std::string listText(const std::vector<std::string>& v) {
+    std::string t = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) t += (k ? ", " : "") + v[k];
+    return t + "]";
+}
+} // namespace
+
+template <int D>
+void checkParticlesMatchCase(const ParticleSet<D>& ps, const GenerateSettings& g, const SchemeSettings& s,
+                             const PhysicalProperties& phys, const std::string& file) {
+    const LatticeBox box = latticeBox(g, s);
+    const GenerationStamp want = generationStamp(g, box, phys);
+    const GenerationStamp& have = ps.generated;
+    const std::string again = "; run mmpsGenerate again (it replaces 0/), or set the dictionary back";
+    if (have.spacing > 0) {
+        const double tol = 1e-9 * g.spacing;
+        if (std::abs(have.spacing - want.spacing) > tol)
+            throw InputError(file, "spacing", 0, "the particles were generated with spacing " + formatNumber(have.spacing) +
+                                                     ", but system/generateDict has spacing " + formatNumber(want.spacing) + again);
+        bool sameDomain = have.domainMin.size() == want.domainMin.size() && have.domainMax.size() == want.domainMax.size();
+        for (std::size_t k = 0; sameDomain && k < want.domainMin.size(); ++k)
+            sameDomain = std::abs(have.domainMin[k] - want.domainMin[k]) <= tol && std::abs(have.domainMax[k] - want.domainMax[k]) <= tol;
+        if (!sameDomain)
+            throw InputError(file, "domain", 0, "the particles were generated in the domain " + listText(have.domainMin) +
+                                                    " to " + listText(have.domainMax) + ", but system/generateDict has " +
+                                                    listText(want.domainMin) + " to " + listText(want.domainMax) + again);
+        if (have.phases != want.phases)
+            throw InputError(file, "phaseNames", 0, "the particles were generated with the phases " + listText(have.phases) +
+                                                        " (a particle's phase is its index there), but constant/physicalProperties "
+                                                        "has " + listText(want.phases) + again);
+        if (have.wallLayers < want.wallLayers)
+            throw InputError(file, "wallLayers", 0, "the particles have " + std::to_string(have.wallLayers) +
+                                                        " wall layers, but system/mpsSchemes reGradient " +
+                                                        formatNumber(s.reGradient) + " needs " + std::to_string(want.wallLayers) +
+                                                        " for a full number density at the walls" + again);
+    }
+    // The neighbour grid's extent: the box, its wall layers and one spacing of margin (SemiImplicitSolver).
+    const double margin = (box.wallLayers + 1) * g.spacing;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        for (int k = 0; k < D; ++k)
+            if (!(ps.position[i][k] >= box.lower[k] - margin && ps.position[i][k] <= box.upper[k] + margin)) {
+                std::string at;
+                for (int m = 0; m < D; ++m) at += (m ? ", " : "") + formatNumber(ps.position[i][m]);
+                throw InputError(file, "Points", 0, "particle id " + std::to_string(ps.id[i]) + " at (" + at +
+                                                        ") lies outside the domain and its wall layers (" + "xyz"[k] +
+                                                        " from " + formatNumber(box.lower[k] - margin) + " to " +
+                                                        formatNumber(box.upper[k] + margin) + ") of system/generateDict; "
+                                                        "the file is not this case's or was edited: run mmpsGenerate again");
+            }
+}
+
+template void checkParticlesMatchCase<2>(const ParticleSet<2>&, const GenerateSettings&, const SchemeSettings&,
+                                         const PhysicalProperties&, const std::string&);
+template void checkParticlesMatchCase<3>(const ParticleSet<3>&, const GenerateSettings&, const SchemeSettings&,
+                                         const PhysicalProperties&, const std::string&);
 template ParticleSet<2> generateParticles<2>(const GenerateSettings&, const LatticeBox&);
 template ParticleSet<3> generateParticles<3>(const GenerateSettings&, const LatticeBox&);
 

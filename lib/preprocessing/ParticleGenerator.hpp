@@ -23,4 +23,14 @@ LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s);
 template <int D>
 ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& box);
 
+// What particles generated from these dictionaries record of them (ParticleSet::generated).
+GenerationStamp generationStamp(const GenerateSettings& g, const LatticeBox& box, const PhysicalProperties& phys);
+
+// Particles read from `file` (a time directory's particles.vtu) against the case's dictionaries: an InputError
+// naming the file and what differs when they were generated with another spacing, domain, phase list or too few
+// wall layers for the kernel radius, or when a particle lies outside the domain and its wall layers.
+template <int D>
+void checkParticlesMatchCase(const ParticleSet<D>& ps, const GenerateSettings& g, const SchemeSettings& s,
+                             const PhysicalProperties& phys, const std::string& file);
+
 } // namespace mmps

@@ -969,6 +969,17 @@ bool SemiImplicitSolver<D>::rereadControlDict() {
     if (c.stopAt != now.stopAt) changes += std::string(changes.empty() ? "" : ", ") + "stopAt " + now.stopAt + " -> " + c.stopAt;
     now.stopAt = c.stopAt;
     if (!changes.empty()) log::info("system/controlDict changed at t = " + timeName(time_) + ": " + changes);
+    // What the run was set up with: read again only at the next start (a restart).
+    std::string later;
+    auto note = [&](const char* key, bool differs) { if (differs) later += std::string(later.empty() ? "" : ", ") + key; };
+    note("threads", c.threads != now.threads);
+    note("backend", c.backend != s_.control.backend && !(c.backend == "auto"));
+    note("writeFields", c.writeFields != now.writeFields);
+    note("functions", c.functions.size() != now.functions.size());
+    if (!later.empty() && later != pendingAtRestart_)
+        log::info("system/controlDict: " + later + " changed; the run goes on with the values it started with, and a "
+                  "restart (startFrom: latestTime) takes the new ones");
+    pendingAtRestart_ = later;
     return now.writeInterval != writeInterval;
 }
 

@@ -131,6 +131,55 @@ TEMPLATE_TEST_CASE_SIG("VTU write/read round trip keeps every field bit for bit"
     CHECK(text.find("file=\"0.5/particles.vtu\"") != std::string::npos);
 }
 
+TEST_CASE("particles.vtu records what it was generated from, and the solver's start check reads it", "[unit][io][generate]") {
+    CaseFixture c;
+    CaseSettings s = readCase(c.dir());
+    const LatticeBox box = latticeBox(s.generate, s.schemes);
+    ParticleSet<2> ps = generateParticles<2>(s.generate, box);
+    ps.generated = generationStamp(s.generate, box, s.physics);
+    std::filesystem::create_directories(c.dir() + "/0");
+    const std::string file = c.dir() + "/0/particles.vtu";
+    writeParticles<2>(file, ps, 0.0);
+    ParticleSet<2> back = readParticles<2>(file);
+    CHECK(back.generated.spacing == s.generate.spacing);
+    CHECK(back.generated.domainMin == s.generate.domainMin);
+    CHECK(back.generated.domainMax == s.generate.domainMax);
+    CHECK(back.generated.wallLayers == box.wallLayers);
+    REQUIRE(back.generated.phases.size() == s.physics.phases.size());
+    CHECK(back.generated.phases[0] == s.physics.phases[0].name);
+    CHECK_NOTHROW(checkParticlesMatchCase<2>(back, s.generate, s.schemes, s.physics, "0/particles.vtu"));
+    auto message = [&](const GenerateSettings& g, const SchemeSettings& sch, const PhysicalProperties& phys) {
+        try {
+            checkParticlesMatchCase<2>(back, g, sch, phys, "0/particles.vtu");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    GenerateSettings finer = s.generate;
+    finer.spacing *= 0.8;
+    CHECK(message(finer, s.schemes, s.physics).find("generated with spacing") != std::string::npos);
+    GenerateSettings wider = s.generate;
+    wider.domainMax[0] *= 2;
+    CHECK(message(wider, s.schemes, s.physics).find("generated in the domain") != std::string::npos);
+    SchemeSettings wide = s.schemes;
+    wide.reGradient = 4.1;  // needs more dummy layers than were generated
+    CHECK(message(s.generate, wide, s.physics).find("wall layers") != std::string::npos);
+    PhysicalProperties renamed = s.physics;
+    renamed.phases[0].name += "X";
+    CHECK(message(s.generate, s.schemes, renamed).find("generated with the phases") != std::string::npos);
+    // a particle far outside the box and its walls, and a non-finite value, in a file
+    back.position[0][0] = 1e3;
+    CHECK(message(s.generate, s.schemes, s.physics).find("lies outside the domain") != std::string::npos);
+    back.position[0][0] = std::nan("");
+    writeParticles<2>(file, back, 0.0);
+    CHECK_THROWS_AS(readParticles<2>(file), InputError);
+    back.position[0][0] = ps.position[0][0];
+    back.id[1] = back.id[2];
+    writeParticles<2>(file, back, 0.0);
+    CHECK_THROWS_AS(readParticles<2>(file), InputError);
+}
+
 TEST_CASE("a truncated VTU file is an input error, not a crash", "[unit][io]") {
     ParticleSet<2> ps;
     for (int i = 0; i < 100; ++i) ps.add(Vec<2>{{0.01 * i, 0}}, Vec<2>::zero(), 0, 0);

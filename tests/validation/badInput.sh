@@ -131,6 +131,36 @@ expect_case mmpsSolver phaseIndexOutOfRange 0/particles.vtu "phases" 'python3 -c
 import meshio, numpy as np
 m = meshio.read(\"0/particles.vtu\"); m.point_data[\"phase\"] = np.where(m.point_data[\"kind\"] == 0, 3, m.point_data[\"phase\"]).astype(np.int32)
 meshio.write(\"0/particles.vtu\", m)"'
+# particles that do not belong to the dictionaries (edited after mmpsGenerate), or a corrupt state in them
+expect_case mmpsSolver spacingAfterGenerate 0/particles.vtu "generated with spacing 0.0146" 'mmpsDictionary -case . system/generateDict -entry spacing -set 0.01'
+expect_case mmpsSolver domainAfterGenerate 0/particles.vtu "generated in the domain" 'mmpsDictionary -case . system/generateDict -entry domain/max -set "[1.0, 0.365]"'
+expect_case mmpsSolver phaseRenamedAfterGenerate 0/particles.vtu "generated with the phases [water]" 'sed -i "s/water:/fluid:/" constant/physicalProperties && sed -i "s/phase: water/phase: fluid/" system/generateDict'
+expect_case mmpsSolver wallLayersAfterGenerate 0/particles.vtu "wall layers" 'printf "reGradient: 4.1\n" >> system/mpsSchemes && sed -i "0,/^reGradient:/{/^reGradient:/d}" system/mpsSchemes'
+for what in position:points velocity pressure outside:points duplicateId:id; do
+  field="${what#*:}"; what="${what%%:*}"
+  expect_case mmpsSolver "particle_$what" 0/particles.vtu "particle id" 'python3 -c "
+import meshio, numpy as np
+m = meshio.read(\"0/particles.vtu\"); i = int(np.flatnonzero(m.point_data[\"kind\"] == 0)[3])
+w = \"'"$what"'\"
+if w == \"position\": m.points[i, 0] = np.nan
+if w == \"velocity\": m.point_data[\"velocity\"][i, 1] = np.nan
+if w == \"pressure\": m.point_data[\"pressure\"][i] = np.inf
+if w == \"outside\": m.points[i, 0] = 50.0
+if w == \"duplicateId\": m.point_data[\"id\"][i] = m.point_data[\"id\"][i + 1]
+meshio.write(\"0/particles.vtu\", m)"'
+done
+expect mmpsGenerate spacingTooFine system/generateDict spacing 2e-5 "use a coarser spacing"
+expect mmpsSolver sigmaPairTwice constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\n  air: {rho: 1, mu: 1.0e-5}\nsurfaceTension:\n  - {between: [water, air], sigma: 0.07}\n  - {between: [air, water], sigma: 0.05}\n' "give each pair once"
+# a template's Allrun with a misspelt key stops before it removes any result
+c="$work/bad_allrunTypo"; rm -rf "$c"; cp -r "$base" "$c"; mkdir -p "$c/0.5" "$c/postProcessing"; touch "$c/0.5/result" "$c/postProcessing/validation.csv"
+sed -i 's/^spacing:/spacng:/' "$c/system/generateDict"
+if (cd "$c" && MMPS_ROOT="$root" ./Allrun > stdout 2> stderr); then
+  echo "FAIL allrunTypo: Allrun succeeded"; fails=$((fails + 1))
+elif [ -f "$c/0.5/result" ] && [ -f "$c/postProcessing/validation.csv" ] && grep -q "did you mean 'spacing'" "$c/stderr"; then
+  echo "ok   allrunTypo: $(tr '\n' ' ' < "$c/stderr")"
+else
+  echo "FAIL allrunTypo: results removed or no message: $(cat "$c/stderr")"; fails=$((fails + 1))
+fi
 # fuzzing findings (tests/fuzz): an unknown DataArray type crashed VTK's reader; a NUL byte split the message
 expect_case mmpsSolver vtuUnknownType 0/particles.vtu "unknown type 'Float45'" 'sed -i "s/type=\"Float64\" Name=\"TimeValue\"/type=\"Float45\" Name=\"TimeValue\"/" 0/particles.vtu'
 expect mmpsSolver controlCharacter constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\0377\0000\n' "YAML syntax error"

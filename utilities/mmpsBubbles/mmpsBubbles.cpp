@@ -4,6 +4,7 @@
 #include "caseIO/CaseSettings.hpp"
 #include "core/Application.hpp"
 #include "core/Error.hpp"
+#include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
 #include "postProcessing/FunctionObjects.hpp"
 
@@ -11,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 using namespace mmps;
 namespace fs = std::filesystem;
@@ -29,16 +30,13 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
                 phys.phases[s.phase].name.c_str(), s.phase, s.linkDistance, s.smoothingRadius, l0);
     const auto times = selectTimes(caseDir, args.get("-time"));
     const fs::path pp = fs::path(caseDir) / "postProcessing";
-    fs::create_directories(pp);
-    const std::string csvName = (pp / "bubbles.csv").string();
-    std::ofstream csv(csvName + ".tmp");
-    csv << bubblesCsvHeader() << '\n';
+    std::ostringstream rows;
     BubbleTracker<D> tracker;
     for (const auto& [name, t] : times) {
         const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
         auto bubbles = findBubbles<D>(ps, l0, up, s);
         tracker.assign(bubbles);
-        csv << bubblesCsvRows<D>(t, bubbles);
+        rows << bubblesCsvRows<D>(t, bubbles);
         writeInterfaces<D>((pp / "bubbles" / name / "interface.vtp").string(), bubbles);
         if (bubbles.empty()) std::printf("  t = %-10s no bubble\n", name.c_str());
         else
@@ -46,9 +44,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
                         name.c_str(), bubbles.size(), bubbles.size() > 1 ? "s" : "", bubbles[0].label, bubbles[0].volume,
                         dot(bubbles[0].centroid, up), bubbles[0].circularity);
     }
-    csv.close();
-    if (!csv) throw SolverError("cannot write " + csvName);
-    fs::rename(csvName + ".tmp", csvName);
+    const std::string csvName = writePostProcessingCsv(caseDir, "bubbles", bubblesCsvHeader(), rows.str());
     std::printf("  wrote %s (%zu times) and postProcessing/bubbles/<time>/interface.vtp\n", csvName.c_str(), times.size());
     return 0;
 }

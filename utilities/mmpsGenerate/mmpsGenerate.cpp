@@ -8,9 +8,27 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <unistd.h>
 
 using namespace mmps;
 namespace fs = std::filesystem;
+
+// The lattice's sites (walls included) against the int indices and this machine's memory, before any allocation:
+// a spacing typed too small otherwise ends in std::bad_alloc, or in swapping, with no word of why.
+void checkLatticeFits(const LatticeBox& box) {
+    double sites = 1;
+    for (int k = 0; k < box.dimension; ++k) sites *= box.cells[k] + 2.0 * box.wallLayers;
+    // The solver holds about 1 kB per particle (fields, neighbour grid, the PPE's rows); the generator a tenth.
+    const double solverBytes = 1000 * sites;
+    const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+    char buf[320];
+    if (sites > 2.0e9 || (memory > 0 && solverBytes > memory)) {
+        std::snprintf(buf, sizeof buf, "spacing %g gives %.3g lattice sites with the walls; a run of them needs about %.3g GB "
+                      "and this machine has %.3g GB%s: use a coarser spacing", box.spacing, sites, solverBytes / 1e9,
+                      memory / 1e9, sites > 2.0e9 ? " (and mmps indexes particles with 32-bit integers, at most 2e9)" : "");
+        throw InputError("system/generateDict", "spacing", 0, buf);
+    }
+}
 
 template <int D>
 int generate(const std::string& caseDir, const GenerateSettings& g, const SchemeSettings& sch, const PhysicalProperties& phys) {
@@ -22,7 +40,9 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
             std::printf("--> warning: domain extent along %c is %.6g, not a whole number of spacings; using %.6g (%d particles)\n",
                         "xyz"[k], asked, used, box.cells[k]);
     }
-    const ParticleSet<D> ps = generateParticles<D>(g, box);
+    checkLatticeFits(box);
+    ParticleSet<D> ps = generateParticles<D>(g, box);
+    ps.generated = generationStamp(g, box, phys);
     std::vector<std::size_t> perPhase(phys.phases.size(), 0);
     for (std::size_t i = 0; i < ps.size(); ++i)
         if (ps.kind[i] == fluidKind) ++perPhase[ps.phase[i]];

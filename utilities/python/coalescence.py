@@ -21,7 +21,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("-case", default=".")
     p.add_argument("-radius", type=float, required=True, help="R of the lower bubble (m)")
-    p.add_argument("-bond", type=float, required=True, help="Bond number of the run (8, 80 or 200)")
+    p.add_argument("-bond", type=float, required=True, help="Bond number of the run (the paper's: 8, 80 or 200)")
     p.add_argument("-g", type=float, default=9.81)
     p.add_argument("-snapshots", default="0,0.25,0.5,0.75,1.0")
     a = p.parse_args()
@@ -46,7 +46,9 @@ def main():
     out = os.path.join(a.case, "postProcessing")
     mp.write_csv(os.path.join(out, "coalescence.csv"), ("time", "t_star", "v_upper", "v_lower", "bubbles"), rows)
     r = np.array(rows, dtype=float)
-    expected = 0 if a.bond < 20 else 1
+    # The paper's finding (Fig. 23) at its three Bond numbers: no coalescence at Bo = 8, coalescence at 80 and 200.
+    paper = {8: 0, 80: 1, 200: 1}
+    expected = next((v for bo, v in paper.items() if abs(a.bond / bo - 1) < 0.05), None)
     table = [("coalesced", int(t_merge is not None), expected, None),
              ("t_star_coalescence", t_merge * np.sqrt(a.g / a.radius) if t_merge is not None else None, None, None),
              ("bubbles_end", int(r[-1, 4]), None, None),

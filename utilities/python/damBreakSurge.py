@@ -2,7 +2,7 @@
 """Surge front of a 2D dam break, compared with Martin & Moyce (1952).
 
 For every written time the surge front z is the largest x of the fluid particles (kind 0), measured from the back
-wall at x = 0. Isolated splash particles are ignored: a particle thrown ahead of the front is not the front, and a
+wall (x = -origin, default 0). Isolated splash particles are ignored: a particle thrown ahead of the front is not the front, and a
 single one would make z jump with the fate of one particle; so a fluid particle counts only when at least 3 other
 fluid particles lie within 2.1 l0, l0 being the t = 0 lattice's nearest-neighbour spacing.
 
@@ -15,7 +15,7 @@ script's task (checkValidation.py), so this exits 0 whenever the data could be r
 A second reference (-reference2 FILE, e.g. another code's result) is compared at its own points in the same way:
 rows Z_<tag>_at_T=<T> and max_abs_rel_error_<tag>, and a second curve in the plot.
 
-Usage: damBreakSurge.py -case DIR -a 0.146 -reference FILE [-plot out.png] [-wall X_far] [-g 9.81]
+Usage: damBreakSurge.py -case DIR -a 0.146 -reference FILE [-plot out.png] [-wall X_far] [-origin X_back] [-g 9.81]
                         [-reference2 FILE -reference2Tag TAG -reference2Label LABEL]
 """
 import argparse
@@ -68,6 +68,7 @@ def main():
     p.add_argument("-referenceLabel", default="Martin & Moyce (1952), a = 2.25 in", help="legend entry")
     p.add_argument("-plot", help="write a Z(T) plot to this PNG")
     p.add_argument("-wall", type=float, help="x of the far wall (default: inner far-wall particle layer)")
+    p.add_argument("-origin", type=float, default=0.0, help="x of the back wall the column stands against (default 0)")
     p.add_argument("-g", type=float, default=9.81, help="gravity magnitude (default 9.81)")
     p.add_argument("-reference2", help="a second reference file, columns T Z (e.g. another code's result)")
     p.add_argument("-reference2Tag", default="reference2", help="row-name tag of the second reference")
@@ -88,7 +89,7 @@ def main():
             spacing = mp.estimate_spacing(fluid)
             x_far = far_wall(d) if x_far is None else x_far
             print(f"spacing l0 = {spacing:.6g} (from time {name}), far wall x = {x_far:.6g}")
-        z = surge_front(fluid, spacing)
+        z = surge_front(fluid, spacing) - a.origin
         rows.append((t, t * math.sqrt(2 * a.g / a.a), z, z / a.a))
     mp.write_csv(os.path.join(a.case, "postProcessing", "surgeFront.csv"), ("time", "T", "z", "Z"), rows)
 
@@ -96,7 +97,7 @@ def main():
 
     def compare(T_r, Z_r, prefix, suffix):
         """Rows of the simulated Z against one reference's points before the far wall and in the simulated range."""
-        use = (Z_r < x_far / a.a - 0.05) & (T_r >= T_sim[0]) & (T_r <= T_sim[-1])
+        use = (Z_r < (x_far - a.origin) / a.a - 0.05) & (T_r >= T_sim[0]) & (T_r <= T_sim[-1])
         out, errors = [], []
         for T, Z in zip(T_r[use], Z_r[use]):
             Zs = float(np.interp(T, T_sim, Z_sim))
@@ -122,8 +123,8 @@ def main():
         if second:
             ax.plot(second[0], second[1], "s", mfc="none", ms=4, label=a.reference2Label)
         if math.isfinite(x_far):
-            ax.axhline(x_far / a.a, color="gray", ls=":", label="far wall")
-        z_top = max(np.nanmax(Z_sim), min(x_far / a.a, Z_ref.max()))
+            ax.axhline((x_far - a.origin) / a.a, color="gray", ls=":", label="far wall")
+        z_top = max(np.nanmax(Z_sim), min((x_far - a.origin) / a.a, Z_ref.max()))
         ax.set_xlim(0, 1.05 * T_sim[-1])  # the simulated range; later experiment points lie beyond the far wall
         ax.set_ylim(0, 1.1 * z_top)
         ax.set_xlabel(r"$T = t\,\sqrt{2g/a}$")

@@ -218,10 +218,16 @@ def plot_phase_snapshots(case_dir, wanted, path, title, panel=(2.6, 3.4), dot=0.
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     written = list_times(case_dir)
-    fig, axs = plt.subplots(1, len(wanted), figsize=(panel[0] * len(wanted), panel[1]), squeeze=False)
+    # The nearest written time of each wanted one, each once: a run shorter than the template's would otherwise
+    # show its last time in several panels.
+    chosen = []
+    for tw in wanted:
+        tn = min(written, key=lambda w: abs(w[0] - tw))
+        if tn not in chosen:
+            chosen.append(tn)
+    fig, axs = plt.subplots(1, len(chosen), figsize=(panel[0] * len(chosen), panel[1]), squeeze=False)
     section = None  # 3D: (z of the plane, half-width)
-    for ax, tw in zip(axs[0], wanted):
-        ts, name = min(written, key=lambda tn: abs(tn[0] - tw))
+    for ax, (ts, name) in zip(axs[0], chosen):
         s = read_time(case_dir, name)
         fl = s["kind"] == KIND_FLUID
         if section is None and dimension(s["points"]) == 3:

@@ -103,6 +103,8 @@ def _trapezoid(y, x):
 def relative_l1(t, v, t_ref, v_ref, end):
     m = t <= end + 1e-9
     vr = np.interp(t[m], t_ref, v_ref)
+    if m.sum() < 2 or _trapezoid(np.abs(vr), t[m]) <= 0:
+        raise mp.PostError(f"{len(t)} bubble sample(s) up to t = {end:g}: too few for an L1 error of the rise")
     return _trapezoid(np.abs(v[m] - vr), t[m]) / _trapezoid(np.abs(vr), t[m])
 
 
@@ -110,7 +112,15 @@ def validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, ref):
     """The validation.csv rows of the benchmark of dimension dim, against ref (TP2D or DROPS series)."""
     end = t[-1]
     published = TP2D if dim == 2 else DROPS
-    rows = []
+    # The benchmark's start, so that a case whose bubble starts elsewhere or with another size shows it in its
+    # rows (and a warning) instead of comparing another problem with the reference as if it were this one.
+    start = [("start_y_c", yc[0], ref["centroid"][1][0]), ("start_" + ("area" if dim == 2 else "volume"), vol[0],
+                                                               np.pi * 0.25 ** 2 if dim == 2 else 4 / 3 * np.pi * 0.25 ** 3)]
+    rows = [(q, v, r, mp.rel_error(v, r)) for q, v, r in start]
+    if any(abs(v / r - 1) > 0.05 for _, v, r in start):
+        print(f"warning: the bubble starts at y_c = {yc[0]:.4g} with {start[1][0][6:]} {vol[0]:.4g}, the benchmark's at "
+              f"{start[0][2]:.4g} and {start[1][2]:.4g}: this case is not the benchmark, and its rows against the "
+              "reference compare different problems")
     if end >= 3.0 - 1e-6:
         y3 = np.interp(3.0, t, yc)
         rows.append(("y_c_3", y3, published["y_c_3"], mp.rel_error(y3, published["y_c_3"])))
@@ -124,6 +134,11 @@ def validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, ref):
     else:
         peaks = [("", 0.0, 3.0)]
     for suffix, lo, hi in peaks:
+        # A run that stops before the reference peak is well past has no peak yet, only its last velocity.
+        closes = min(hi, 1.5 * published[f"t_v_max{suffix}"])
+        if end < closes:
+            print(f"warning: the run ends at t = {end:g}, before t = {closes:g}: no v_max{suffix}")
+            continue
         vmax, tmax = peak(t, vc, lo, hi)
         rows.append((f"v_max{suffix}", vmax, published[f"v_max{suffix}"], mp.rel_error(vmax, published[f"v_max{suffix}"])))
         rows.append((f"t_v_max{suffix}", tmax, published[f"t_v_max{suffix}"],
@@ -158,7 +173,13 @@ def plot_shape_2d(case, ref_dir, out, plt):
         xs[0::3], xs[1::3] = seg[0:len(seg) // 2 * 2:2, 0], seg[1:len(seg) // 2 * 2:2, 0]
         ys[0::3], ys[1::3] = seg[0:len(seg) // 2 * 2:2, 1], seg[1:len(seg) // 2 * 2:2, 1]
         ax.plot(xs, ys, lw=1, label=f"{code}, t = 3")
-    ax.set_aspect("equal"), ax.set_xlim(0, 1), ax.set_ylim(0.5, 1.6), ax.legend(fontsize=7, loc="lower center")
+    # the fluid's width, and the height of the gas and the outlines with a margin
+    ys = np.concatenate([x[g, 1]] + [ln.get_ydata() for ln in ax.get_lines()])
+    ys = ys[np.isfinite(ys)]
+    margin = 0.1 * (ys.max() - ys.min())
+    ax.set_aspect("equal"), ax.set_xlim(d["points"][fl, 0].min(), d["points"][fl, 0].max())
+    ax.set_ylim(max(d["points"][fl, 1].min(), ys.min() - margin), min(d["points"][fl, 1].max(), ys.max() + margin))
+    ax.legend(fontsize=7, loc="lower center")
     ax.set_title("bubble shape")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "risingBubble_shape.png"), dpi=110)
@@ -176,6 +197,9 @@ def main():
     first = mp.read_time(a.case, mp.list_times(a.case)[0][1])["points"]
     dim = mp.dimension(first)
     series = read_bubbles(a.case, dim)
+    if len(series) < 3:
+        raise mp.PostError(f"{a.case}/postProcessing/bubbles.csv: {len(series)} sampled time(s); the rise velocity needs "
+                           "at least 3 (the bubbles function object of system/controlDict samples in-run)")
     refs = read_references(a.reference, dim)
     t, vol, shape, yc, v_mean, count = series.T
     # The rise velocity compared is dy_c/dt (central differences of the sampled centroid): the particles' mean
