@@ -112,10 +112,16 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
         int other = -1, most = 0;
         for (const auto& [k, count] : shellPhases)
             if (count > most) other = k, most = count;
+        if (other < 0) {  // no shell particle (a coarse or crowded scene): the phase's one pair, if it has one
+            int pairs = 0;
+            for (const SurfaceTensionPair& st : phys.surfaceTension)
+                if (st.phaseA == phase || st.phaseB == phase) other = st.phaseA == phase ? st.phaseB : st.phaseA, ++pairs;
+            if (pairs != 1) other = -1;
+        }
         double sigma = 0;
         for (const SurfaceTensionPair& st : phys.surfaceTension)
             if ((st.phaseA == phase && st.phaseB == other) || (st.phaseB == phase && st.phaseA == other)) sigma = st.sigma;
-        r.theory = r.radius > 0 && other >= 0 ? (D - 1) * sigma / r.radius : nan;  // no shell: no theory
+        r.theory = r.radius > 0 && other >= 0 ? (D - 1) * sigma / r.radius : nan;  // no other phase known: no theory
         out.push_back(r);
     }
     return out;

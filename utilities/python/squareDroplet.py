@@ -12,7 +12,7 @@ inside and outside means away from the interface, theory from the radius of the 
 
 Writes, all under postProcessing/:
  - pressureProfile.csv: x,p,theory_inside,theory_outside at the last time for the fluid particles within 0.6 l0 of
-   the box's horizontal centre line (y = box centre; in 3D also z = box centre), sorted by x, with theory_inside =
+   the horizontal line through the droplet's centroid (its y; in 3D also its z), sorted by x, with theory_inside =
    p_outside + theory and theory_outside = p_outside (last-time values); pressureProfile.png plots them, the
    theory drawn as a step of width 2R about the droplet's centroid;
  - droplet_<time>.png for the written time nearest each of -pictures: the fluid particles coloured by phase (in 3D
@@ -230,9 +230,14 @@ def main():
 
     # pressure along the centre line at the last time
     t_end, p_in, p_out, jump, theory, umax = rows[-1]
+    if not np.isfinite(jump):
+        print(f"warning: {jump_file} has no pressure jump at t = {t_end:g}: no droplet particle lies farther than the "
+              "band from the interface (the droplet is too coarse for it; a finer spacing, or mmpsPressureJump -band 2)")
     fl = last["kind"] == mp.KIND_FLUID
     x, pr, ph = last["points"][fl], last["pressure"][fl], last["phase"][fl]
-    centre = 0.5 * (box[0] + box[1])
+    drop = ph == a.droplet_phase
+    # the horizontal line through the droplet's centroid (the box's centre when the droplet is gone)
+    centre = x[drop].mean(axis=0) if drop.any() else 0.5 * (box[0] + box[1])[:x.shape[1]]
     on = np.abs(x[:, 1] - centre[1]) < 0.6 * l0
     if dim == 3:
         on &= np.abs(x[:, 2] - centre[2]) < 0.6 * l0
@@ -241,8 +246,7 @@ def main():
     mp.write_csv(os.path.join(out_dir, "pressureProfile.csv"), ("x", "p", "theory_inside", "theory_outside"),
                  [(xi, pi, p_out + theory, p_out) for xi, pi in zip(xs, ps)])
     print(f"written {os.path.join(out_dir, 'pressureProfile.csv')} ({len(xs)} particles)")
-    drop = ph == a.droplet_phase
-    x_centre = float(np.mean(x[drop, 0])) if drop.any() else float(centre[0])
+    x_centre = float(centre[0])
     n_drop = int(np.count_nonzero(drop))
     radius = equivalent_radius(n_drop, l0, dim)
     plot_profile(os.path.join(out_dir, "pressureProfile.png"), xs, ps, p_out, theory, x_centre, radius, t_end)
