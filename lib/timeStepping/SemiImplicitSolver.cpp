@@ -265,7 +265,13 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
 template <int D>
 void SemiImplicitSolver<D>::syncFromDevice() {
     if (!device_ || hostCurrent_) return;
-    device_->download(ps_, &n_, &rho_, models_.surfaceTension ? &curvature_.kappa : nullptr);
+    device_->download(ps_, &n_, &rho_, models_.surfaceTension ? &curvature_.kappa : nullptr,
+                      models_.freeSurface ? &inSystem_ : nullptr);
+    if (models_.freeSurface) {  // the free surface is what carries pressure but has no PPE row (as on the CPU)
+        surface_.assign(ps_.size(), 0);
+        for (std::size_t i = 0; i < ps_.size() && i < inSystem_.size(); ++i)
+            surface_[i] = carriesPressure(ps_.kind[i]) && !inSystem_[i];
+    }
     grid_->build(ps_.position);
     hostCurrent_ = true;
 }
@@ -775,8 +781,16 @@ void SemiImplicitSolver<D>::checkPpeSolve() const {
 template <int D>
 void SemiImplicitSolver<D>::advanceOnDevice(double dt) {
     const auto t0 = Clock::now();
-    const cuda::DeviceStepReport r = device_->advance(dt, steps_ % 20 == 0);
-    hostCurrent_ = false;
+    hostCurrent_ = false;  // from the step's first pass on, the device holds the state, even if the step fails
+    cuda::DeviceStepReport r;
+    try {
+        r = device_->advance(dt, steps_ % 20 == 0);
+    } catch (const SolverError&) {
+        throw;
+    } catch (const std::exception& e) {  // Thrust's system_error, bad_alloc of a grown matrix
+        throw SolverError(std::string("the CUDA step failed at t = ") + timeName(time_) + ": " + e.what() +
+                          "; run the case with backend: cpu in system/controlDict");
+    }
     timers_.neighbourSearch += r.neighbourSearch, timers_.forces += r.forces;
     timers_.ppeAssembly += r.ppeAssembly, timers_.ppeSolve += r.ppeSolve;
     if (r.outside >= 0) {

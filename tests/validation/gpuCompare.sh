@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The CUDA backend against the CPU backend (the reference), on the same cases:
 #  1. after 10 steps of dt = 1e-3 (both runs take the same steps), every particle's position agrees within
-#     1e-6 l0 (the PPE solved to the same relative tolerance 1e-8 on both; the device's CG is Jacobi-preconditioned,
-#     the CPU's incomplete-Cholesky, so the two pressures differ by about the tolerance, not by round-off);
+#     1e-6 l0 and every pressure within 1e-5 of the largest |p|: both sides run the device's algorithm, CG with the
+#     diagonal preconditioner to the relative tolerance 1e-8 (mpsSolution pressure.preconditioner: diagonal in both
+#     copies), so they differ by summation order only; neither log may report a linear solve that did not converge;
 #  2. after a short run (risingBubble2D at l0 = 0.04 to t = 0.3), the bubble centroid and rise velocity agree
-#     within 0.1 %.
+#     within 0.1 % at the same sampled time (NaN fails).
 # Cases: squareDroplet2D, risingBubble2D (explicit and implicit viscosity; the template's arithmetic pair viscosity and Wendland
 # source, and the paper's harmonic mean and Eq. 9), squareDroplet3D,
 # hydrostaticTank3D, risingBubble3D (implicit viscosity with the full stress).
@@ -18,7 +19,7 @@ root="$1"; work="$2/gpuCompare"
 rm -rf "$work"; mkdir -p "$work"
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-set_entry() { mmpsDictionary -case "$1" "$2" -entry "$3" -set "$4" > /dev/null; }
+set_entry() { mmpsDictionary -case "$1" "$2" -entry "$3" -set "$4" > /dev/null || fail "cannot set $3 = $4 in $1/$2"; }
 
 # case NAME TEMPLATE SPACING ENDTIME [FILE:KEY=VALUE ...]: two copies, cpu and cuda, generated once
 make_pair() {
@@ -30,6 +31,7 @@ make_pair() {
   set_entry "$base" system/controlDict writeInterval "$end"
   for kv in "$@"; do local f=${kv%%:*} rest=${kv#*:}; set_entry "$base" "$f" "${rest%%=*}" "${rest#*=}"; done
   mmpsGenerate -case "$base" > "$base/log.mmpsGenerate" || fail "$name: mmpsGenerate"
+  set_entry "$base" system/mpsSolution pressure/preconditioner diagonal  # the device's preconditioner on both sides
   for b in cpu cuda; do
     cp -r "$base" "$base.$b"
     if [ "${MMPS_GPU_COMPARE_SELFTEST:-0}" = 1 ]; then set_entry "$base.$b" system/controlDict backend cpu
@@ -53,28 +55,35 @@ if kind == "positions":
     ma, mb = meshio.read(f"{a}/{t}/particles.vtu"), meshio.read(f"{b}/{t}/particles.vtu")
     ia, ib = np.argsort(ma.point_data["id"]), np.argsort(mb.point_data["id"])
     d = np.abs(ma.points[ia] - mb.points[ib]).max() / l0
-    dp = np.abs(ma.point_data["pressure"][ia] - mb.point_data["pressure"][ib]).max()
-    print(f"  largest position difference {d:.3g} l0 (limit 1e-6), largest pressure difference {dp:.3g} Pa")
-    sys.exit(0 if d <= 1e-6 else 1)
+    pa, pb = ma.point_data["pressure"][ia], mb.point_data["pressure"][ib]
+    dp = np.abs(pa - pb).max() / max(np.abs(pa).max(), 1e-300)
+    print(f"  largest position difference {d:.3g} l0 (limit 1e-6), largest pressure difference {dp:.3g} of max |p| "
+          "(limit 1e-5)")
+    sys.exit(0 if d <= 1e-6 and dp <= 1e-5 else 1)  # NaN fails both
 import csv
 def last(c):
     rows = [r for r in csv.DictReader(open(f"{c}/postProcessing/bubbles.csv")) if r["bubble"] == "0"]
     return rows[-1]
 ra, rb = last(a), last(b)
-worst = 0
+ok = ra["time"] == rb["time"]
+if not ok:
+    print(f"  the last bubble samples are at different times: cpu {ra['time']}, cuda {rb['time']}")
 for q in ("y", "v"):
     x, y = float(ra[q]), float(rb[q])
     rel = abs(x - y) / max(abs(x), 1e-30)
-    worst = max(worst, rel)
+    ok = ok and rel <= 1e-3  # False for NaN
     print(f"  t = {ra['time']}: {q} cpu {x:.8g} cuda {y:.8g}, relative difference {rel:.3g} (limit 1e-3)")
-sys.exit(0 if worst <= 1e-3 else 1)
+sys.exit(0 if ok else 1)
 PY
 
 run_pair() {  # run_pair NAME SPACING TIME KIND
   local name=$1 spacing=$2 t=$3 kind=$4
   for b in cpu cuda; do
-    /usr/bin/time -f "%e" -o "$work/$name.$b.time" mmpsSolver -case "$work/$name.$b" > "$work/$name.$b/log.mmpsSolver" 2>&1 \
+    local t0; t0=$(date +%s.%N)
+    mmpsSolver -case "$work/$name.$b" > "$work/$name.$b/log.mmpsSolver" 2>&1 \
       || { fail "$name: the $b run failed"; tail -3 "$work/$name.$b/log.mmpsSolver"; return; }
+    awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.2f", b - a}' > "$work/$name.$b.time"
+    ! grep -q "did not converge" "$work/$name.$b/log.mmpsSolver" || fail "$name: a linear solve of the $b run did not converge"
   done
   echo "$name ($kind; wall time cpu $(cat "$work/$name.cpu.time") s, cuda $(cat "$work/$name.cuda.time") s):"
   python3 "$work/compare.py" "$kind" "$work/$name.cpu" "$work/$name.cuda" "$spacing" "$t" || fail "$name: $kind"

@@ -34,8 +34,15 @@ namespace mmps::cuda {
 bool deviceAvailable(std::string& description) {
     int count = 0;
     const cudaError_t e = cudaGetDeviceCount(&count);
-    if (e == cudaErrorNoDevice || e == cudaErrorInsufficientDriver) {
-        description = std::string("this machine has no CUDA device or driver (") + cudaGetErrorString(e) + ")";
+    if (e == cudaErrorInsufficientDriver) {  // a device whose driver is older than this build's CUDA runtime
+        int driver = 0, runtime = 0;
+        cudaDriverGetVersion(&driver), cudaRuntimeGetVersion(&runtime);
+        description = "the CUDA driver (version " + std::to_string(driver) + ") is older than this build's CUDA runtime (" +
+                      std::to_string(runtime) + "): update the driver, or build mmps with a CUDA toolkit the driver supports";
+        return false;
+    }
+    if (e == cudaErrorNoDevice) {
+        description = std::string("this machine has no CUDA device (") + cudaGetErrorString(e) + ")";
         return false;
     }
     if (e != cudaSuccess) {
@@ -50,6 +57,12 @@ bool deviceAvailable(std::string& description) {
     check(cudaGetDeviceProperties(&prop, 0), "cudaGetDeviceProperties");
     description = std::string(prop.name) + " (compute capability " + std::to_string(prop.major) + "." +
                   std::to_string(prop.minor) + ", " + std::to_string(prop.totalGlobalMem >> 20) + " MiB)";
+    // The kernels are built for 9.0 and its PTX (lib/backends/cuda/CMakeLists.txt), which older devices cannot run.
+    if (prop.major < 9) {
+        description += ", older than this build's kernels (compute capability 9.0): rebuild with its architecture in "
+                       "CUDA_ARCHITECTURES of lib/backends/cuda/CMakeLists.txt";
+        return false;
+    }
     return true;
 }
 
@@ -516,6 +529,10 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             else us[i] = v.velocity[i] + a * dt;
         });
         if (implicit) report.viscous = m.solveViscosity(dt);
+        if (!(report.viscous.residual <= 1.0)) {  // diverged: the host reports it with the particles where they were
+            report.forces += since(t0);
+            return report;
+        }
         if (pressureShare) {  // SemiImplicitSolver::advance: the pressure's share leaves u* before the projection
             const int* kd = m.kind.data();
             forEachParticle(n, [=] __device__(int i) {
@@ -556,11 +573,11 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             const ContinuitySums sums = continuitySums(i, v, carriesPressure(v.kind[i]) ? v.velocity : nullptr, c, wendland);
             nd[i] = sums.n, count[i] = sums.count;
             in[i] = 0, src[i] = 0;
-            double beta = 0;  // acoustic damping of this particle's phase
+            double beta = 0, d = 0;  // acoustic damping of this particle's phase; its undamped compressible term
             if (compressible) {
                 const double ci = v.kind[i] == fluidKind ? cs[v.phase[i]] : 0.0;
                 // SemiImplicitSolver::assemblePressureEquation: acoustic damping solves for Q
-                const double d = ci > 0 ? 1.0 / (v.rho[i] * ci * ci * dt * dt) : 0.0;
+                d = ci > 0 ? 1.0 / (v.rho[i] * ci * ci * dt * dt) : 0.0;
                 beta = tb && ci > 0 ? tb[v.phase[i]] / dt : 0.0;
                 diag[i] = d / (1.0 + beta);
             }
@@ -571,7 +588,7 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             // P^n (the PPE has not run yet) and the rest pressure: SemiImplicitSolver::assemblePressureEquation
             if (compressible)
                 src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +
-                          (rest ? diag[i] * (1.0 + beta) * (1.0 - memory) * rest[i] : 0.0);
+                          (rest ? d * (1.0 - memory) * rest[i] : 0.0);  // the CPU's product, bit for bit
         });
     }
     report.ppeAssembly += since(t0);
@@ -714,7 +731,7 @@ DeviceStability DeviceStep<D>::stability() {
 
 template <int D>
 void DeviceStep<D>::download(ParticleSet<D>& ps, std::vector<double>* numberDensity, std::vector<double>* density,
-                             std::vector<double>* curvature) const {
+                             std::vector<double>* curvature, std::vector<char>* inSystem) const {
     const DeviceState<D>& m = *impl_;
     ps.resize(m.n);
     m.position.download(ps.position), m.velocity.download(ps.velocity), m.pressure.download(ps.pressure);
@@ -724,6 +741,7 @@ void DeviceStep<D>::download(ParticleSet<D>& ps, std::vector<double>* numberDens
     if (numberDensity) m.numberDensity.download(*numberDensity);
     if (density) m.rho.download(*density);
     if (curvature && m.s.surfaceTension) m.kappa.download(*curvature);
+    if (inSystem) m.inSystem.download(*inSystem);
 }
 
 template <int D>

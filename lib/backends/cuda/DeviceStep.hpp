@@ -94,9 +94,10 @@ public:
     double maxSpeed() const;
     // Minimum distance, largest speed, stranded particles and phase volumes (from the step's n*).
     DeviceStability stability();
-    // Copies the particles (and, where asked, the step's number density, density and curvature) to the host.
+    // Copies the particles (and, where asked, the step's number density, density, curvature and PPE row mask) to
+    // the host.
     void download(ParticleSet<D>& ps, std::vector<double>* numberDensity = nullptr, std::vector<double>* density = nullptr,
-                  std::vector<double>* curvature = nullptr) const;
+                  std::vector<double>* curvature = nullptr, std::vector<char>* inSystem = nullptr) const;
     // The state before a step stays on the device; the host copies it only when the step fails.
     void keepGood();
     void downloadGood(ParticleSet<D>& ps) const;
