@@ -29,7 +29,8 @@ double DeviceStep<D>::maxSpeed() const { noBackend(); }
 template <int D>
 DeviceStability DeviceStep<D>::stability() { noBackend(); }
 template <int D>
-void DeviceStep<D>::download(ParticleSet<D>&, std::vector<double>*, std::vector<double>*, std::vector<double>*) const { noBackend(); }
+void DeviceStep<D>::download(ParticleSet<D>&, std::vector<double>*, std::vector<double>*, std::vector<double>*,
+                             std::vector<char>*) const { noBackend(); }
 template <int D>
 void DeviceStep<D>::keepGood() { noBackend(); }
 template <int D>
