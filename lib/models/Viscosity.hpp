@@ -32,29 +32,36 @@ MMPS_HD void forEachViscousPair(int i, const ParticleView<D>& p, const MpsConsta
     const double re = c.reL;
     const double scale = 2.0 * D / (c.n0L * c.lambdaL);
     const Vec<D> xi = p.position[i];
-    int near[D];  // per axis: -1 none, 0 lower wall, 1 upper wall within re
-    for (int k = 0; k < D; ++k) {
-        near[k] = -1;
-        if (xi[k] - walls.lower[k] < re) near[k] = 0;
-        else if (walls.upper[k] - xi[k] < re) near[k] = 1;
-    }
-    // Every subset of the nearby walls: the empty subset is the real neighbours, others their mirrors.
-    for (int mask = 0; mask < (1 << D); ++mask) {
+    // Per axis, the walls within re: the lower (0), the upper (1), or both where the box is less than 2 re across
+    // (each image must be there for the pairs to be mutual, which the implicit system's symmetry needs).
+    bool nearWall[D][2];
+    for (int k = 0; k < D; ++k) nearWall[k][0] = xi[k] - walls.lower[k] < re, nearWall[k][1] = walls.upper[k] - xi[k] < re;
+    // Every combination of one image per axis (-1: none, 0: across the lower wall, 1: across the upper one); the
+    // all-none one is the real neighbours, the others their mirrors. With one wall near per axis they come in the
+    // order of the subsets of those walls (the sums' order, so the results, as before thin boxes were handled).
+    int combinations = 1;
+    for (int k = 0; k < D; ++k) combinations *= 3;
+    for (int code = 0; code < combinations; ++code) {
         bool valid = true;
         Vec<D> xm = xi;
         double sign[D];
         for (int k = 0; k < D; ++k) sign[k] = 1.0;
+        int rest = code;
+        bool real = true;
         for (int k = 0; k < D && valid; ++k) {
-            if (!(mask & (1 << k))) continue;
-            if (near[k] < 0) { valid = false; break; }
-            const double plane = near[k] == 0 ? walls.lower[k] : walls.upper[k];
+            const int side = rest % 3 - 1;
+            rest /= 3;
+            if (side < 0) continue;
+            real = false;
+            if (!nearWall[k][side]) { valid = false; break; }
+            const double plane = side == 0 ? walls.lower[k] : walls.upper[k];
             xm[k] = 2.0 * plane - xm[k];
             // Reflection across the plane normal to k: component k is normal, the others tangential.
-            for (int m = 0; m < D; ++m) sign[m] *= (m == k) ? -1.0 : walls.tangentialSign[k][near[k]];
+            for (int m = 0; m < D; ++m) sign[m] *= (m == k) ? -1.0 : walls.tangentialSign[k][side];
         }
         if (!valid) continue;
         p.grid.forEachNear(p.position, xm, re, [&](int j, const Vec<D>&, double r) {
-            if (p.kind[j] != fluidKind || (mask == 0 && j == i)) return;
+            if (p.kind[j] != fluidKind || (real && j == i)) return;
             f(j, sign, scale * interparticleViscosity(p.mu[i], p.mu[j], mean) * kernelWeight(r, re));
         });
     }

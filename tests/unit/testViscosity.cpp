@@ -4,6 +4,8 @@
 #include "models/Viscosity.hpp"
 #include "models/ViscousStress.hpp"
 
+#include <array>
+#include <map>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -128,6 +130,40 @@ TEST_CASE("implicit viscosity: uniform flow stays uniform off the walls, free-sl
     CHECK(uStar[centre][1] == Approx(-9.81 * dt).epsilon(1e-4));
     for (std::size_t i = 0; i < uStar.size(); ++i)
         if (lat.x[i][1] < 0.5 * l0) CHECK(std::abs(uStar[i][1]) < 0.99 * 9.81 * dt);  // normal, first row: damped by 2-5 %
+}
+
+TEST_CASE("mirror images in a box narrower than two Laplacian radii: the pairs stay mutual", "[unit][viscosity]") {
+    // A slab 4 spacings wide (re = 3.1 l0): a particle is within re of both side walls and needs both images, or the
+    // implicit viscous system is not symmetric and CG stalls (found in a 3D slab of risingBubble3D).
+    constexpr int D = 2;
+    const double l0 = 0.05;
+    Lattice<D> lat(16, l0, 3.1 * l0, 0.05);
+    for (std::size_t i = 0; i < lat.x.size(); ++i)
+        if (lat.x[i][0] > 3.5 * l0 - 0.5 * l0) lat.kind[i] = dummyKind;  // four columns of fluid
+    lat.refresh();
+    const MpsConstants c = constants(D, l0);
+    BoxWalls<D> walls;
+    walls.lower[0] = -0.5 * l0, walls.upper[0] = 3.5 * l0, walls.lower[1] = -0.5 * l0, walls.upper[1] = 15.5 * l0;
+    walls.tangentialSign[0][0] = walls.tangentialSign[0][1] = -1;  // no-slip sides
+    walls.tangentialSign[1][0] = walls.tangentialSign[1][1] = 1;   // free-slip bottom and top
+    std::map<std::pair<int, int>, std::array<double, D>> m;  // sum over i's images of j of a sign, per component
+    int imagesOfBoth = 0;
+    for (int i = 0; i < int(lat.x.size()); ++i) {
+        if (lat.kind[i] != fluidKind) continue;
+        forEachViscousPair(i, lat.view, c, walls, ViscosityMean::harmonic, [&](int j, const double* sign, double a) {
+            for (int k = 0; k < D; ++k) m[{i, j}][k] += a * sign[k];
+        });
+        imagesOfBoth += lat.x[i][0] - walls.lower[0] < c.reL && walls.upper[0] - lat.x[i][0] < c.reL;
+    }
+    CHECK(imagesOfBoth > 0);
+    double worst = 0, largest = 0;
+    for (const auto& [ij, v] : m)
+        for (int k = 0; k < D; ++k) {
+            const auto back = m.find({ij.second, ij.first});
+            const double other = back == m.end() ? 0.0 : back->second[k];
+            worst = std::max(worst, std::abs(v[k] - other)), largest = std::max(largest, std::abs(v[k]));
+        }
+    CHECK(worst <= 1e-12 * largest);
 }
 
 // viscosity.stress: full (models/ViscousStress.hpp). The velocity gradient with the corrective matrix is exact for
