@@ -36,6 +36,7 @@ void writeRunState(const std::string& timeDir, const RunState& s) {
         std::ofstream out(tmp);
         out << "# mmps run state at this time (read by a restart; do not edit)\n";
         out << "time: " << exact(s.time) << "\nstep: " << s.step << "\npressureScale: " << exact(s.pressureScale) << '\n';
+        if (s.writeInterval > 0) out << "nextWrite: " << exact(s.nextWrite) << "\nwriteInterval: " << exact(s.writeInterval) << '\n';
         out << "initialPhaseVolume: [";
         for (std::size_t k = 0; k < s.initialPhaseVolume.size(); ++k) out << (k ? ", " : "") << exact(s.initialPhaseVolume[k]);
         out << "]\nfunctions:";
@@ -68,6 +69,8 @@ bool readRunState(const std::string& timeDir, RunState& s) {
         s.step = n["step"].as<long>();
         s.pressureScale = n["pressureScale"].as<double>();
         s.initialPhaseVolume = n["initialPhaseVolume"].as<std::vector<double>>();
+        if (n["nextWrite"] && n["writeInterval"])
+            s.nextWrite = n["nextWrite"].as<double>(), s.writeInterval = n["writeInterval"].as<double>();
         for (const auto& kv : n["functions"]) {
             FunctionState f;
             f.name = kv.first.as<std::string>();

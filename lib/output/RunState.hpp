@@ -27,6 +27,9 @@ struct RunState {
     long step = 0;                          // steps since the run's first time (sets the particle reordering)
     double pressureScale = 0;               // dP of the sound-speed rule and the speed bound, fixed at the first start
     std::vector<double> initialPhaseVolume; // the stability monitor's reference volumes
+    // The write time the run was heading for and the writeInterval it was counted with: the steps land on it, so a
+    // restart that recomputed it from the time would round it otherwise and part from the uninterrupted run.
+    double nextWrite = 0, writeInterval = 0; // 0: not recorded (a run state from before 2026-12-21)
     std::vector<FunctionState> functions;
     const FunctionState* function(const std::string& name) const;
 };

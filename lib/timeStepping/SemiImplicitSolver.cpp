@@ -817,6 +817,7 @@ template <int D>
 RunState SemiImplicitSolver<D>::runState(double time, long step) const {
     RunState state;
     state.time = time, state.step = step, state.pressureScale = pressureScale_;
+    state.nextWrite = nextWrite_, state.writeInterval = s_.control.writeInterval;
     if (monitor_) state.initialPhaseVolume = monitor_->initialVolumes();
     for (const auto& f : functions_) state.functions.push_back(f.state());
     return state;
@@ -1029,7 +1030,10 @@ void SemiImplicitSolver<D>::run() {
     long lastLogSteps = steps_;
     auto writeEps = [&] { return 1e-9 * ctl.writeInterval; };
     auto nextWriteAfter = [&](double t) { return (std::floor(t / ctl.writeInterval + 1e-6) + 1) * ctl.writeInterval; };
-    double nextWrite = nextWriteAfter(time_);
+    // A restart heads for the write time the interrupted run was heading for, bit for bit (RunState::nextWrite).
+    const bool resume = restarted_ && restart_.writeInterval == ctl.writeInterval && restart_.nextWrite > time_ + writeEps();
+    nextWrite_ = resume ? restart_.nextWrite : nextWriteAfter(time_);
+    double& nextWrite = nextWrite_;
     double lastWritten = time_;
     const double startTime = time_;  // a restart's ETA and rate count from where it started
     const long startSteps = steps_;
@@ -1077,9 +1081,9 @@ void SemiImplicitSolver<D>::run() {
             const bool writeTime = std::abs(time_ - nextWrite) < writeEps();
             if (writeTime) {
                 syncFromDevice();
+                nextWrite += ctl.writeInterval;  // first: the run state written records the next one
                 write();
                 lastWritten = time_;
-                nextWrite += ctl.writeInterval;
             }
             executeFunctions(writeTime);
             const auto now = Clock::now();

@@ -154,6 +154,7 @@ private:
     double lastGoodTime_ = 0;
     long lastGoodStep_ = 0;
     std::filesystem::file_time_type controlDictStamp_{};
+    double nextWrite_ = 0;  // the write time the steps head for (run())
     std::string pendingAtRestart_;  // the start-only controlDict entries changed during the run (reported once)
     double time_ = 0;
     long steps_ = 0;

@@ -8,7 +8,8 @@
 #  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so;
 #  F  A and B again with implicit viscosity, whose pressure predictor carries the last step's pressure
 #     acceleration from step to step (the point array pressureAcceleration of particles.vtu);
-#  G  mmpsGenerate again in a case that has run, then a fresh run.
+#  G  mmpsGenerate again in a case that has run, then a fresh run;
+#  H  damBreak2D (a free surface) stopped at two write times and restarted.
 # B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
 # and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -128,6 +129,27 @@ mmpsGenerate -case "$work/G" > "$work/G/log.mmpsGenerate" 2>&1 || fail "G: gener
 [ -e "$work/G/0/uniform" ] && fail "G: generating again left the old run state in 0/uniform"
 set_entry "$work/G" endTime 0.01
 mmpsSolver -case "$work/G" > "$work/G/log.2" 2>&1 || fail "G: the run after generating again failed: $(tail -1 "$work/G/log.2")"
+
+# H: a free-surface case (damBreak2D at a/20) stopped at write times that the steps reach by adding writeInterval,
+# whose sum differs from a recomputed k * writeInterval in the last bit: the restart heads for the same write time
+# (RunState nextWrite), or the steps landing on it part from the uninterrupted run (found at 0.1, 0.2 and 0.4)
+cp -r "$root/caseTemplates/damBreak2D" "$work/H"
+mmpsDictionary -case "$work/H" system/generateDict -entry spacing -set 0.0073 > /dev/null
+set_entry "$work/H" endTime 0.4
+set_entry "$work/H" writeInterval 0.02
+mmpsGenerate -case "$work/H" > /dev/null || fail "H: generate"
+cp -r "$work/H" "$work/H_A"
+mmpsSolver -case "$work/H_A" > "$work/H_A/log.mmpsSolver" 2>&1 || fail "H: uninterrupted run failed"
+for stop in 0.1 0.2; do
+  c="$work/H_$stop"; cp -r "$work/H" "$c"
+  set_entry "$c" endTime "$stop"
+  mmpsSolver -case "$c" > "$c/log.1" 2>&1 || fail "H: first leg to $stop failed"
+  set_entry "$c" endTime 0.4
+  set_entry "$c" startFrom latestTime
+  mmpsSolver -case "$c" > "$c/log.2" 2>&1 || fail "H: restart from $stop failed"
+  cmp -s "$work/H_A/0.4/particles.vtu" "$c/0.4/particles.vtu" && cmp -s "$work/H_A/postProcessing/stability.csv" "$c/postProcessing/stability.csv" \
+    && echo "H (damBreak2D) restart from $stop against uninterrupted: identical" || fail "H: the restart from $stop differs"
+done
 
 echo "$fails failures"
 [ $fails -eq 0 ]
