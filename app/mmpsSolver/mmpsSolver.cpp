@@ -50,6 +50,32 @@ std::pair<std::string, double> startDirectory(const CaseSettings& s) {
     return times.front();
 }
 
+// The time directories after the start: from a run that went another way (a restart from an earlier time, after a
+// failure or a change). Left in place they would sit in particles.pvd between this run's times, so a restart from
+// startTime moves them aside as T.superseded/ (kept, not listed); a first-time start only says they are there.
+void setAsideLaterTimes(const CaseSettings& s, const std::string& startName, double startTime) {
+    std::vector<std::string> later;
+    for (const auto& [name, t] : listTimes(s.caseDir))
+        if (t > startTime * (1 + 1e-12) + 1e-300 && name != startName) later.push_back(name);
+    if (later.empty()) return;
+    const std::string range = later.front() + (later.size() > 1 ? " ... " + later.back() : "");
+    if (s.control.startFrom != "startTime") {
+        log::warning(std::to_string(later.size()) + " time directories after the start time (" + range + ") are from an "
+                     "earlier run: they stay in particles.pvd until this run writes the same times (cleanCase removes them)");
+        return;
+    }
+    for (const std::string& name : later) {
+        fs::path to = fs::path(s.caseDir) / (name + ".superseded");
+        for (int k = 2; fs::exists(to); ++k) to = fs::path(s.caseDir) / (name + ".superseded." + std::to_string(k));
+        std::error_code ec;
+        fs::rename(fs::path(s.caseDir) / name, to, ec);
+        if (ec) throw SolverError("cannot move the later time directory " + name + " aside: " + ec.message());
+    }
+    log::info("  moved " + std::to_string(later.size()) + " later time directories (" + range + ") aside as <time>.superseded/: "
+              "they are from the run before this restart");
+    writePvd(s.caseDir);
+}
+
 template <int D>
 int solve(const CaseSettings& s) {
     const auto [startName, nameTime] = startDirectory(s);
@@ -66,6 +92,7 @@ int solve(const CaseSettings& s) {
         return 0;
     }
     SemiImplicitSolver<D> solver(s, std::move(ps), startTime, restart ? &state : nullptr);
+    setAsideLaterTimes(s, startName, nameTime);  // once the set-up has accepted the case
 
     const auto& p = solver.particles();
     std::printf("  dimension %dD\n  start    t = %s (%s/particles.vtu%s)\n", D, timeName(startTime).c_str(), startName.c_str(),

@@ -578,12 +578,25 @@ std::string SemiImplicitSolver<D>::particleDescription(int i) const {
     return buf;
 }
 
+// What to change when a step goes wrong: the limit that set the time step from the last good state (not the last
+// step's: a blow-up's own speed makes that the Courant limit), and deltaT.
+template <int D>
+std::string SemiImplicitSolver<D>::stepAdvice() const {
+    const std::string key = goodDtLimit_;
+    std::string why = key == "deltaT"        ? "deltaT itself"
+                      : key == "maxCourant"  ? "the Courant limit (maxCourant)"
+                      : key == "maxDiffusion" ? "the explicit viscous limit (maxDiffusion)"
+                                             : "the capillary limit (maxCapillary)";
+    if (key == "deltaT") return "reduce deltaT in system/controlDict (it set the time step from the last good state)";
+    return "reduce " + key + " or deltaT in system/controlDict (" + why + " set the time step from the last good state)";
+}
+
 template <int D>
 void SemiImplicitSolver<D>::buildGrid(const char* stage) {
     const int outside = grid_->build(ps_.position);
     if (outside >= 0)
         throw SolverError(particleDescription(outside) + " left the domain and its walls (" + stage +
-                          "); reduce deltaT or maxCourant in system/controlDict");
+                          "); " + stepAdvice());
 }
 
 template <int D>
@@ -592,13 +605,17 @@ double SemiImplicitSolver<D>::stableTimeStep() const {
     const double umax = device_ ? device_->maxSpeed() : std::sqrt(cpu::maxOver(n, [&](int i) { return norm2(ps_.velocity[i]); }));
     const double l0 = c_.l0;
     double dt = s_.control.deltaT;
-    if (umax > 0) dt = std::min(dt, s_.control.maxCourant * l0 / umax);
+    dtLimit_ = "deltaT";
+    auto limit = [&](double candidate, const char* key) {
+        if (candidate < dt) dt = candidate, dtLimit_ = key;
+    };
+    if (umax > 0) limit(s_.control.maxCourant * l0 / umax, "maxCourant");
     if (models_.viscosity && !implicitViscosity_ && maxKinematicViscosity_ > 0)
-        dt = std::min(dt, s_.control.maxDiffusion * l0 * l0 / maxKinematicViscosity_);
+        limit(s_.control.maxDiffusion * l0 * l0 / maxKinematicViscosity_, "maxDiffusion");
     // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
     double g = std::sqrt(norm2(gravity_));
-    if (g > 0) dt = std::min(dt, std::sqrt(2.0 * s_.control.maxCourant * l0 / g));
-    if (capillaryTimeStep_ > 0) dt = std::min(dt, s_.control.maxCapillary * capillaryTimeStep_);
+    if (g > 0) limit(std::sqrt(2.0 * s_.control.maxCourant * l0 / g), "maxCourant");
+    if (capillaryTimeStep_ > 0) limit(s_.control.maxCapillary * capillaryTimeStep_, "maxCapillary");
     return dt;
 }
 
@@ -749,8 +766,15 @@ void SemiImplicitSolver<D>::checkState() const {
 template <int D>
 void SemiImplicitSolver<D>::nonFinite(int i) const {
     throw SolverError("NaN or Inf at t = " + timeName(time_) + " in " + particleDescription(i) +
-                      "; reduce deltaT or maxCourant in system/controlDict");
+                      "; " + stepAdvice());
 }
+
+namespace {
+// A warning that comes every step is shown this often, then only counted (the closing summary and stability.csv).
+constexpr int repeatedWarnings = 10;
+const char* const moreNotShown = " (shown 10 times; later ones are counted in the closing summary and "
+                                 "postProcessing/stability.csv)";
+} // namespace
 
 // The step's linear solves (implicit viscosity where it runs, the PPE once solved): a residual above the
 // right-hand side's norm (or NaN) is divergence, not slow convergence.
@@ -759,9 +783,10 @@ void SemiImplicitSolver<D>::checkViscousSolve() const {
     if (!(lastViscousSolve_.residual <= 1.0))
         throw SolverError("the implicit viscous step diverged at t = " + timeName(time_) + " (relative residual " +
                           std::to_string(lastViscousSolve_.residual) + "); reduce deltaT in system/controlDict");
-    if (!lastViscousSolve_.converged)
+    if (!lastViscousSolve_.converged && ++viscousWarnings_ <= repeatedWarnings)
         log::warning("implicit viscous step did not converge at t = " + timeName(time_) + ": residual " +
-                     std::to_string(lastViscousSolve_.residual) + "; raise viscosity.maxIter in system/mpsSolution");
+                     std::to_string(lastViscousSolve_.residual) + "; raise viscosity.maxIter in system/mpsSolution, or "
+                     "try viscosity.solver: CHOLMOD" + (viscousWarnings_ == repeatedWarnings ? moreNotShown : ""));
 }
 
 template <int D>
@@ -769,12 +794,12 @@ void SemiImplicitSolver<D>::checkPpeSolve() const {
     if (!(lastPpe_.residual <= 1.0))
         throw SolverError("the pressure Poisson equation diverged at t = " + timeName(time_) + " (relative residual " +
                           std::to_string(lastPpe_.residual) + " after " + std::to_string(lastPpe_.iterations) +
-                          " iterations); reduce deltaT or maxCourant in system/controlDict, or try solver: CHOLMOD "
+                          " iterations); " + stepAdvice() + ", or try solver: CHOLMOD "
                           "in system/mpsSolution");
-    if (!lastPpe_.converged)
+    if (!lastPpe_.converged && ++ppeWarnings_ <= repeatedWarnings)
         log::warning("PPE did not converge at t = " + timeName(time_) + ": residual " + std::to_string(lastPpe_.residual) +
                      " after " + std::to_string(lastPpe_.iterations) + " iterations; raise maxIter or loosen tolerance in "
-                     "system/mpsSolution");
+                     "system/mpsSolution" + (ppeWarnings_ == repeatedWarnings ? moreNotShown : ""));
 }
 
 // The CUDA step: the device runs the passes, the host the same checks as for the CPU step.
@@ -796,7 +821,7 @@ void SemiImplicitSolver<D>::advanceOnDevice(double dt) {
     if (r.outside >= 0) {
         syncFromDevice();
         throw SolverError(particleDescription(r.outside) + " left the domain and its walls (" + r.stage +
-                          "); reduce deltaT or maxCourant in system/controlDict");
+                          "); " + stepAdvice());
     }
     lastViscousSolve_ = {r.viscous.iterations, r.viscous.residual, r.viscous.converged};
     lastPpe_ = {r.unknowns, r.ppe.iterations, r.ppe.residual, r.ppe.converged};
@@ -883,8 +908,8 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
         cuda::DeviceStability st = device_->stability();
         if (st.outside >= 0) {
             syncFromDevice();
-            throw SolverError(particleDescription(st.outside) + " left the domain and its walls (after the step); "
-                              "reduce deltaT or maxCourant in system/controlDict");
+            throw SolverError(particleDescription(st.outside) + " left the domain and its walls (after the step); " +
+                              stepAdvice());
         }
         r.maxSpeed = st.maxSpeed, r.minDistance = st.minDistance / c_.l0, r.stranded = st.stranded;
         r.phaseVolume = st.phaseVolume;
@@ -946,7 +971,7 @@ void SemiImplicitSolver<D>::checkSpeed(double maxSpeed) {
     std::snprintf(buf, sizeof buf, "speed %.4g m/s at t = %s is %.3g times the physical bound %.4g m/s in ", maxSpeed,
                   timeName(time_).c_str(), maxSpeed / bound, bound);
     throw SolverError(buf + particleDescription(worst) +
-                      "; the run is diverging: reduce deltaT or maxCourant in system/controlDict (maxSpeedRatio sets this guard)");
+                      "; the run is diverging: " + stepAdvice() + " (maxSpeedRatio sets this guard)");
 }
 
 // runTimeModifiable: a changed controlDict takes effect at the next step; a bad edit is reported and ignored.
@@ -1071,9 +1096,14 @@ void SemiImplicitSolver<D>::run() {
             const double remaining = target - time_;
             if (remaining <= dt * (1 + 1e-9)) dt = remaining;
             else if (remaining < 2 * dt) dt = 0.5 * remaining;
-            if (device_) device_->keepGood();
-            else lastGood_ = ps_;
-            lastGoodTime_ = time_, lastGoodStep_ = steps_;
+            // The last good state is the last one within the physical speed bound: a state already past it (the
+            // steps before the divergence guard fires) is no start for a restart.
+            if (monitor_->withinBound()) {
+                if (device_) device_->keepGood();
+                else lastGood_ = ps_;
+                lastGoodTime_ = time_, lastGoodStep_ = steps_;
+                goodDtLimit_ = dtLimit_;  // what set the step from it: the setting to change when things go wrong
+            }
             attempted = time_ + dt;
             advance(dt);
             if (std::abs(time_ - target) < writeEps()) time_ = target;
@@ -1112,8 +1142,12 @@ void SemiImplicitSolver<D>::run() {
             writePvd(s_.caseDir);
             fs::create_directories(failed);
             writeParticles<D>((fs::path(failed) / "particles.vtu").string(), ps_, attempted);
-            log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) + "), the failing state " + failed +
-                      "/; restart from the good one with startFrom: latestTime after the change suggested below");
+            const bool earlier = lastGoodTime_ < lastWritten - writeEps();  // later writes were already past the bound
+            log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) +
+                      ", the last with the largest speed within its physical bound), the failing state " + failed +
+                      "/; restart from the good one with " +
+                      (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodTime_) : std::string("startFrom: latestTime")) +
+                      " after the change suggested below");
         } catch (...) {
         }
         throw;
@@ -1137,6 +1171,7 @@ void SemiImplicitSolver<D>::run() {
                   100 * share(timers_.output));
     log::info(buf);
     for (const std::string& line : monitor_->summary()) log::info(line);
+    for (const std::string& line : monitor_->warnings(stepAdvice())) log::warning(line);
     const fs::path pp = fs::path(s_.caseDir) / "postProcessing";
     fs::create_directories(pp);
     std::ofstream csv(pp / "solverPerformance.csv");

@@ -70,6 +70,7 @@ public:
     void advance(double dt);
     // dt from the Courant, viscous and gravity limits, capped by deltaT.
     double stableTimeStep() const;
+    std::string stepAdvice() const;
 
     const ParticleSet<D>& particles() const { return ps_; }
     double time() const { return time_; }
@@ -155,6 +156,9 @@ private:
     long lastGoodStep_ = 0;
     std::filesystem::file_time_type controlDictStamp_{};
     double nextWrite_ = 0;  // the write time the steps head for (run())
+    mutable std::string dtLimit_ = "deltaT";  // the controlDict key whose limit set the last time step
+    std::string goodDtLimit_ = "deltaT";      // ... the one from the last good state (stepAdvice)
+    mutable int ppeWarnings_ = 0, viscousWarnings_ = 0;  // unconverged solves warned of (checkPpeSolve)
     std::string pendingAtRestart_;  // the start-only controlDict entries changed during the run (reported once)
     double time_ = 0;
     long steps_ = 0;

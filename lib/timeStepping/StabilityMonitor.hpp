@@ -30,6 +30,11 @@ public:
     void record(const StabilityRecord& r);
     // Log lines: PPE failures, worst speed ratio, smallest distance, largest volume change per phase, stranded.
     std::vector<std::string> summary() const;
+    // Closing warnings where the record says the result is not to be trusted: a phase's volume changed by more
+    // than 5 %, or the speed over its bound in more than 1 % of the steps (and 10). `advice` names what to change.
+    std::vector<std::string> warnings(const std::string& advice) const;
+    // The last record's largest speed was within the physical bound (or there is no bound).
+    bool withinBound() const { return lastWithinBound_; }
     double speedBound() const { return speedBound_; }
     // The reference volumes of volume_change (the first record's); a restart hands them on.
     const std::vector<double>& initialVolumes() const { return initialVolume_; }
@@ -46,7 +51,7 @@ private:
     long records_ = 0, ppeFailures_ = 0, overSpeed_ = 0;
     double maxSpeed_ = 0, minDistance_ = 1e300;
     int maxStranded_ = 0;
-    bool warnedSpeed_ = false;
+    bool warnedSpeed_ = false, warnedVolume_ = false, lastWithinBound_ = true;
 };
 
 } // namespace mmps

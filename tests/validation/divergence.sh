@@ -3,6 +3,7 @@
 #  1  a run that blows up (risingBubble2D with reGradient 2.1 at l0 = 0.04 and, as the template was before, the gas
 #     alone compressible from the lattice state, undamped; doc/validation.md) stops at the
 #     speed guard: exit code 1, one error line naming the speed, the bound and the particle, the last good state
+#     (the last one within the physical speed bound)
 #     as a time directory T/ (restartable) and the failing state as T'.failed/;
 #  2  the same with the guard off (maxSpeedRatio: 0) still ends cleanly, on NaN or a particle leaving the domain;
 #  3  a time directory that cannot be created (a file stands in its place) ends with a message naming it, and the
@@ -46,6 +47,12 @@ check() {
   [ -n "$failed" ] && [ -f "$failed/particles.vtu" ] || fail "$1: no T.failed/particles.vtu"
   local good; good=$(grep -o "last good state is [^ ]*" "$c/log" | sed 's/.* is //; s|/$||')
   [ -n "$good" ] && [ -f "$good/particles.vtu" ] && [ -f "$good/uniform/time" ] || fail "$1: no last good time directory ($good)"
+  # the good state is one within the physical speed bound (its row of stability.csv), not the step before the guard
+  python3 - "$c/postProcessing/stability.csv" "$(basename "$good")" <<'PY' || fail "$1: the last good state is past the speed bound"
+import csv, sys
+rows = [r for r in csv.DictReader(open(sys.argv[1])) if abs(float(r["time"]) - float(sys.argv[2])) <= 1e-6 * max(1.0, float(sys.argv[2]))]
+sys.exit(0 if not rows or float(rows[-1]["max_speed"]) <= float(rows[-1]["speed_bound"]) else 1)
+PY
   echo "$1: $(cat "$c/stderr")"
 }
 
