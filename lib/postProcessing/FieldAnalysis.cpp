@@ -121,6 +121,7 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
         double sigma = 0;
         for (const SurfaceTensionPair& st : phys.surfaceTension)
             if ((st.phaseA == phase && st.phaseB == other) || (st.phaseB == phase && st.phaseA == other)) sigma = st.sigma;
+        // Laplace's jump, Eqs. (24)-(25): sigma / R in 2D, 2 sigma / R in 3D
         r.theory = r.radius > 0 && other >= 0 ? (D - 1) * sigma / r.radius : nan;  // no other phase known: no theory
         out.push_back(r);
     }

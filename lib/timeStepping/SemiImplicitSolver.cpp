@@ -167,8 +167,8 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         surfaceTension_.sigma[st.phaseB * phases + st.phaseA] = st.sigma;
         models_.surfaceTension = true;
         // Brackbill et al. (1992) capillary limit, dt <= sqrt(rho_avg l0^3 / (2 pi sigma)), with rho_avg the mean
-        // density of the pair. Eq. (14) divides the force by each particle's own (smoothed) density, which on
-        // the light side of the band comes down to the light phase's, so the lighter density stands in for the
+        // density of the pair. Eq. (14)'s force is divided by each particle's phase density (SurfaceTension.hpp),
+        // the light phase's on the light side of the band, so the lighter density stands in for the
         // mean: dt <= sqrt(rho_light l0^3 / (2 pi sigma)). With the mean, water/air at l0 = 2.54 mm (dt 1e-3)
         // diverged within ten steps; with the lighter density (dt 1.9e-4) it runs.
         const double rhoLight = std::min(s_.physics.phases[st.phaseA].rho, s_.physics.phases[st.phaseB].rho);
@@ -640,7 +640,8 @@ void SemiImplicitSolver<D>::advance(double dt) {
         smoothDensity();
     }
 
-    // Prediction: u* = u^n + dt (F^V/rho + g + F^S/rho); r* = r^n + dt u*. With implicit viscosity F^V is
+    // Prediction, the explicit part of the momentum equation (Eq. 2; Eq. 1's continuity is the PPE's):
+    // u* = u^n + dt (F^V/rho + g + F^S/rho); r* = r^n + dt u*. With implicit viscosity F^V is
     // taken at u* (ImplicitViscosity), the other accelerations explicitly.
     {
         ScopedTimer t(timers_.forces);
@@ -710,7 +711,8 @@ void SemiImplicitSolver<D>::advance(double dt) {
         checkPpeSolve();
     }
 
-    // Correction: u^{n+1} = u* - dt (1/rho) grad P (Eq. 12), collision (Eqs. 20-21), r^{n+1} = r* + dt (u^{n+1} - u*).
+    // Correction, the pressure part of Eq. (2): u^{n+1} = u* - dt (1/rho) grad P (Eq. 12), collision (Eqs. 20-21),
+    // r^{n+1} = r* + dt (u^{n+1} - u*).
     {
         ScopedTimer t(timers_.forces);
         {
