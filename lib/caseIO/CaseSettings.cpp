@@ -457,7 +457,7 @@ SolutionSettings readSolution(const std::string& caseDir, const std::string& blo
     // Eigen's factor, 9-18 % less than IC0 (bench/viscousPreconditioner.sh).
     if (block == "viscosity") s.preconditioner = "diagonal";
     const DictEntry p = d.optionalMap(block);
-    p.allowKeys({"solver", "preconditioner", "ordering", "tolerance", "maxIter"});
+    p.allowKeys({"solver", "preconditioner", "ordering", "tolerance", "maxIter", "initialGuess"});
     s.solver = p.getChoice("solver", s.solver, {"CG", "CHOLMOD"});
     s.preconditioner = p.getChoice("preconditioner", s.preconditioner, {"IC0", "incompleteCholesky", "diagonal", "none"});
     if (s.solver == "CG" && s.preconditioner == "incompleteCholesky")
@@ -468,6 +468,10 @@ SolutionSettings readSolution(const std::string& caseDir, const std::string& blo
     if (s.tolerance >= 1) p.at("tolerance").fail("expected a relative tolerance < 1, e.g. 1e-8");
     s.maxIter = p.get("maxIter", s.maxIter);
     if (s.maxIter < 1) p.at("maxIter").fail("expected a positive number of iterations");
+    if (block == "pressure" && s.solver == "CG")
+        s.initialGuess = p.getChoice("initialGuess", s.initialGuess, {"previous", "extrapolated"});
+    else if (p.has("initialGuess"))
+        p.at("initialGuess").fail("applies to the pressure block's CG only; remove it");
     return s;
 }
 

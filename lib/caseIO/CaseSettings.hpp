@@ -131,6 +131,8 @@ struct SolutionSettings {
     std::string preconditioner = "IC0";                 // IC0 | incompleteCholesky | diagonal | none (CG only)
     std::string ordering = "natural";                   // natural | AMD: the incomplete Cholesky factor's ordering
     double tolerance = 1e-8;                            // relative residual |b - A x| / |b|
+    // CG's start (pressure only): previous (the last step's solution) or extrapolated (2 x^n - x^(n-1), the CPU)
+    std::string initialGuess = "previous";
     int maxIter = 2000;
 };
 

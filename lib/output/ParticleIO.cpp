@@ -153,6 +153,8 @@ void writeParticles(const std::string& file, const ParticleSet<D>& ps, double ti
     if (ps.restPressure.size() == ps.size() && n > 0) pd->AddArray(scalarArray("restPressure", ps.restPressure));
     if (ps.pressureAcceleration.size() == ps.size() && n > 0)
         pd->AddArray(vectorArray<D>("pressureAcceleration", ps.pressureAcceleration));
+    if (ps.ppeSolution.size() == ps.size() && n > 0) pd->AddArray(scalarArray("ppeSolution", ps.ppeSolution));
+    if (ps.ppeSolutionBefore.size() == ps.size() && n > 0) pd->AddArray(scalarArray("ppeSolutionBefore", ps.ppeSolutionBefore));
     for (const auto& [name, values] : extra) pd->AddArray(scalarArray(name.c_str(), *values));
     vtkNew<vtkDoubleArray> timeValue;
     timeValue->SetName("TimeValue");
@@ -381,6 +383,13 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
         ps.restPressure.resize(std::size_t(n));
         for (vtkIdType i = 0; i < n; ++i) ps.restPressure[i] = finite("restPressure", i, rest->GetTuple1(i));
     }
+    for (auto [name, field] : {std::pair<const char*, std::vector<double>*>{"ppeSolution", &ps.ppeSolution},
+                               std::pair<const char*, std::vector<double>*>{"ppeSolutionBefore", &ps.ppeSolutionBefore}})
+        if (pd->GetArray(name)) {
+            vtkDataArray* a = array(name, 1);
+            field->resize(std::size_t(n));
+            for (vtkIdType i = 0; i < n; ++i) (*field)[i] = finite(name, i, a->GetTuple1(i));
+        }
     if (pd->GetArray("pressureAcceleration")) {
         vtkDataArray* acceleration = array("pressureAcceleration", 3);
         ps.pressureAcceleration.resize(std::size_t(n));

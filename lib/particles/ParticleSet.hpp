@@ -37,6 +37,9 @@ struct ParticleSet {
     // The last step's pressure acceleration -(1/rho) grad P (Eq. 12), which the next implicit viscous solve
     // carries (mpsSchemes viscosity.pressurePredictor); empty when the case does not use it.
     std::vector<Vec<D>> pressureAcceleration;
+    // The PPE's last two solutions, x^n and x^(n-1), from which CG's start is extrapolated (mpsSolution
+    // pressure.initialGuess: extrapolated); empty otherwise. Kept for restarts.
+    std::vector<double> ppeSolution, ppeSolutionBefore;
     GenerationStamp generated;
 
     std::size_t size() const { return position.size(); }
@@ -60,6 +63,8 @@ struct ParticleSet {
         permute(id, order), permute(phase, order), permute(kind, order);
         if (!restPressure.empty()) permute(restPressure, order);
         if (!pressureAcceleration.empty()) permute(pressureAcceleration, order);
+        if (!ppeSolution.empty()) permute(ppeSolution, order);
+        if (!ppeSolutionBefore.empty()) permute(ppeSolutionBefore, order);
     }
 
     std::size_t count(int kindValue) const {

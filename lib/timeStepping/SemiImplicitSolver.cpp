@@ -225,6 +225,12 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                              "equilibrium; restart from a time written with it, start from 0 "
                              "(startFrom: startTime), or set restState: lattice");
     }
+    // pressure.initialGuess: extrapolated: CG starts from 2 x^n - x^(n-1) on the CPU (the device from x^n)
+    extrapolatedGuess_ = s_.solution.initialGuess == "extrapolated" && s_.control.backend != "cuda";
+    if (s_.solution.initialGuess == "extrapolated" && s_.control.backend == "cuda")
+        log::info("mpsSolution pressure.initialGuess: extrapolated applies to the CPU backend; the device's CG starts "
+                  "from the last pressure");
+    if (!extrapolatedGuess_) ps_.ppeSolution.clear(), ps_.ppeSolutionBefore.clear();
     if (s_.control.backend == "cuda") device_ = std::make_unique<cuda::DeviceStep<D>>(deviceSetup(), ps_);
 }
 
@@ -707,7 +713,18 @@ void SemiImplicitSolver<D>::advance(double dt) {
     {
         ScopedTimer t(timers_.ppeSolve);
         if (models_.acousticDamping) previousPressure_ = ps_.pressure;
-        lastPpe_ = ppe_.solve(ps_.pressure);
+        std::vector<double>& x = ps_.pressure;  // CG starts from it and leaves the solution in it
+        if (extrapolatedGuess_) {
+            // pressure.initialGuess: extrapolated: x^n + (x^n - x^(n-1)), the last two solutions (ParticleSet)
+            std::vector<double>& now = ps_.ppeSolution;
+            std::vector<double>& before = ps_.ppeSolutionBefore;
+            if (now.size() == x.size() && before.size() == x.size())
+                for (std::size_t i = 0; i < x.size(); ++i) x[i] = 2.0 * now[i] - before[i];
+            else if (now.size() == x.size())
+                x = now;
+        }
+        lastPpe_ = ppe_.solve(x);
+        if (extrapolatedGuess_) ps_.ppeSolutionBefore.swap(ps_.ppeSolution), ps_.ppeSolution = x;
         checkPpeSolve();
     }
 

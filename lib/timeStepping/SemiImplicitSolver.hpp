@@ -156,6 +156,7 @@ private:
     long lastGoodStep_ = 0;
     std::filesystem::file_time_type controlDictStamp_{};
     double nextWrite_ = 0;  // the write time the steps head for (run())
+    bool extrapolatedGuess_ = false;  // mpsSolution pressure.initialGuess: extrapolated (the CPU step)
     mutable std::string dtLimit_ = "deltaT";  // the controlDict key whose limit set the last time step
     std::string goodDtLimit_ = "deltaT";      // ... the one from the last good state (stepAdvice)
     mutable int ppeWarnings_ = 0, viscousWarnings_ = 0;  // unconverged solves warned of (checkPpeSolve)

@@ -149,6 +149,7 @@ if w == \"outside\": m.points[i, 0] = 50.0
 if w == \"duplicateId\": m.point_data[\"id\"][i] = m.point_data[\"id\"][i + 1]
 meshio.write(\"0/particles.vtu\", m)"'
 done
+expect_case mmpsSolver initialGuessViscosity system/mpsSolution "applies to the pressure block" 'mmpsDictionary -case . system/mpsSchemes -entry viscosity/scheme -set implicit && printf "viscosity: {initialGuess: extrapolated}\n" >> system/mpsSolution'
 expect mmpsGenerate spacingTooFine system/generateDict spacing 2e-5 "use a coarser spacing"
 expect mmpsSolver sigmaPairTwice constant/physicalProperties - 'gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1.0e-3}\n  air: {rho: 1, mu: 1.0e-5}\nsurfaceTension:\n  - {between: [water, air], sigma: 0.07}\n  - {between: [air, water], sigma: 0.05}\n' "give each pair once"
 # a template's Allrun with a misspelt key stops before it removes any result

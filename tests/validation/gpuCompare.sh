@@ -32,6 +32,7 @@ make_pair() {
   for kv in "$@"; do local f=${kv%%:*} rest=${kv#*:}; set_entry "$base" "$f" "${rest%%=*}" "${rest#*=}"; done
   mmpsGenerate -case "$base" > "$base/log.mmpsGenerate" || fail "$name: mmpsGenerate"
   set_entry "$base" system/mpsSolution pressure/preconditioner diagonal  # the device's preconditioner on both sides
+  set_entry "$base" system/mpsSolution pressure/initialGuess previous    # and its CG start (the last pressure)
   for b in cpu cuda; do
     cp -r "$base" "$base.$b"
     if [ "${MMPS_GPU_COMPARE_SELFTEST:-0}" = 1 ]; then set_entry "$base.$b" system/controlDict backend cpu

@@ -9,7 +9,8 @@
 #  F  A and B again with implicit viscosity, whose pressure predictor carries the last step's pressure
 #     acceleration from step to step (the point array pressureAcceleration of particles.vtu);
 #  G  mmpsGenerate again in a case that has run, then a fresh run;
-#  H  damBreak2D (a free surface) stopped at two write times and restarted.
+#  H  damBreak2D (a free surface) stopped at two write times and restarted;
+#  I  A and B again with the extrapolated CG start (mpsSolution pressure.initialGuess).
 # B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
 # and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -129,6 +130,23 @@ mmpsGenerate -case "$work/G" > "$work/G/log.mmpsGenerate" 2>&1 || fail "G: gener
 [ -e "$work/G/0/uniform" ] && fail "G: generating again left the old run state in 0/uniform"
 set_entry "$work/G" endTime 0.01
 mmpsSolver -case "$work/G" > "$work/G/log.2" 2>&1 || fail "G: the run after generating again failed: $(tail -1 "$work/G/log.2")"
+
+# I: mpsSolution pressure.initialGuess: extrapolated, whose CG start takes the last two PPE solutions from step to step
+# (the point arrays ppeSolution and ppeSolutionBefore of particles.vtu): a restart at a write time reproduces it
+for c in I_A I_B; do
+  cp -r "$base" "$work/$c"
+  mmpsDictionary -case "$work/$c" system/mpsSolution -entry pressure/initialGuess -set extrapolated > /dev/null
+done
+mmpsSolver -case "$work/I_A" > "$work/I_A/log.mmpsSolver" 2>&1 || fail "I: uninterrupted run failed"
+set_entry "$work/I_B" endTime 0.1
+mmpsSolver -case "$work/I_B" > "$work/I_B/log.1" 2>&1 || fail "I: first leg failed"
+set_entry "$work/I_B" endTime 0.4
+set_entry "$work/I_B" startFrom latestTime
+mmpsSolver -case "$work/I_B" > "$work/I_B/log.2" 2>&1 || fail "I: restart failed"
+python3 -c "import meshio, sys; sys.exit(0 if 'ppeSolutionBefore' in meshio.read('$work/I_B/0.1/particles.vtu').point_data else 1)" \
+  || fail "I: 0.1/particles.vtu has no ppeSolutionBefore"
+python3 "$work/compare.py" "$work/I_A" "$work/I_B" | sed 's/^/I (extrapolated CG start) restart against uninterrupted: /'
+[ "${PIPESTATUS[0]}" -eq 0 ] || fail "I: the restart with the extrapolated CG start differs"
 
 # H: a free-surface case (damBreak2D at a/20) stopped at write times that the steps reach by adding writeInterval,
 # whose sum differs from a recomputed k * writeInterval in the last bit: the restart heads for the same write time
