@@ -378,18 +378,15 @@ ParticleSet<D> readParticles(const std::string& file, double* time) {
                                             "particle; ids must be unique (write the file again with mmpsGenerate)");
     }
     // The optional arrays that a restart continues from (restState: equilibrium, viscosity.pressurePredictor).
-    if (pd->GetArray("restPressure")) {
-        vtkDataArray* rest = array("restPressure", 1);
-        ps.restPressure.resize(std::size_t(n));
-        for (vtkIdType i = 0; i < n; ++i) ps.restPressure[i] = finite("restPressure", i, rest->GetTuple1(i));
-    }
-    for (auto [name, field] : {std::pair<const char*, std::vector<double>*>{"ppeSolution", &ps.ppeSolution},
-                               std::pair<const char*, std::vector<double>*>{"ppeSolutionBefore", &ps.ppeSolutionBefore}})
-        if (pd->GetArray(name)) {
-            vtkDataArray* a = array(name, 1);
-            field->resize(std::size_t(n));
-            for (vtkIdType i = 0; i < n; ++i) (*field)[i] = finite(name, i, a->GetTuple1(i));
-        }
+    auto optionalScalar = [&](const char* name, std::vector<double>& field) {
+        if (!pd->GetArray(name)) return;
+        vtkDataArray* a = array(name, 1);
+        field.resize(std::size_t(n));
+        for (vtkIdType i = 0; i < n; ++i) field[i] = finite(name, i, a->GetTuple1(i));
+    };
+    optionalScalar("restPressure", ps.restPressure);
+    optionalScalar("ppeSolution", ps.ppeSolution);               // pressure.initialGuess: extrapolated
+    optionalScalar("ppeSolutionBefore", ps.ppeSolutionBefore);
     if (pd->GetArray("pressureAcceleration")) {
         vtkDataArray* acceleration = array("pressureAcceleration", 3);
         ps.pressureAcceleration.resize(std::size_t(n));

@@ -16,9 +16,6 @@ LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s) {
     b.spacing = g.spacing;
     for (int k = 0; k < g.dimension; ++k) {
         const double L = g.domainMax[k] - g.domainMin[k];
-        if (!(L / g.spacing < 1e8))  // the lattice's indices are ints; no machine holds such a lattice anyway
-            throw InputError("system/generateDict", "spacing", 0, "spacing " + formatNumber(g.spacing) + " puts " +
-                                 formatNumber(L / g.spacing) + " particles along " + "xyz"[k] + "; use a coarser spacing");
         b.cells[k] = std::max(1, int(std::lround(L / g.spacing)));
         b.lower[k] = g.domainMin[k];
         b.upper[k] = g.domainMin[k] + b.cells[k] * g.spacing;

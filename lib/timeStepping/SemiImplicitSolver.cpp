@@ -589,12 +589,12 @@ std::string SemiImplicitSolver<D>::particleDescription(int i) const {
 template <int D>
 std::string SemiImplicitSolver<D>::stepAdvice() const {
     const std::string key = goodDtLimit_;
-    std::string why = key == "deltaT"        ? "deltaT itself"
-                      : key == "maxCourant"  ? "the Courant limit (maxCourant)"
-                      : key == "maxDiffusion" ? "the explicit viscous limit (maxDiffusion)"
-                                             : "the capillary limit (maxCapillary)";
     if (key == "deltaT") return "reduce deltaT in system/controlDict (it set the time step from the last good state)";
-    return "reduce " + key + " or deltaT in system/controlDict (" + why + " set the time step from the last good state)";
+    const char* why = key == "maxCourant"    ? "the Courant limit"
+                      : key == "maxDiffusion" ? "the explicit viscous limit"
+                                              : "the capillary limit";
+    return "reduce " + key + " or deltaT in system/controlDict (" + why + ", " + key + ", set the time step from the "
+           "last good state)";
 }
 
 template <int D>
@@ -606,14 +606,14 @@ void SemiImplicitSolver<D>::buildGrid(const char* stage) {
 }
 
 template <int D>
-double SemiImplicitSolver<D>::stableTimeStep() const {
+double SemiImplicitSolver<D>::stableTimeStep(std::string& limitKey) const {
     const int n = int(ps_.size());
     const double umax = device_ ? device_->maxSpeed() : std::sqrt(cpu::maxOver(n, [&](int i) { return norm2(ps_.velocity[i]); }));
     const double l0 = c_.l0;
     double dt = s_.control.deltaT;
-    dtLimit_ = "deltaT";
+    limitKey = "deltaT";
     auto limit = [&](double candidate, const char* key) {
-        if (candidate < dt) dt = candidate, dtLimit_ = key;
+        if (candidate < dt) dt = candidate, limitKey = key;
     };
     if (umax > 0) limit(s_.control.maxCourant * l0 / umax, "maxCourant");
     if (models_.viscosity && !implicitViscosity_ && maxKinematicViscosity_ > 0)
@@ -1109,7 +1109,7 @@ void SemiImplicitSolver<D>::run() {
             if (stopSignal) stopReason = stopSignal == SIGINT ? "SIGINT" : "SIGTERM";
             else if (ctl.stopAt == "writeNow") stopReason = "stopAt: writeNow in system/controlDict";
             if (!stopReason.empty() || time_ >= ctl.endTime - writeEps()) break;
-            double dt = stableTimeStep();
+            double dt = stableTimeStep(dtLimit_);
             // Land exactly on write times and endTime, without leaving a sliver step behind.
             const double target = std::min(nextWrite, ctl.endTime);
             const double remaining = target - time_;

@@ -69,7 +69,8 @@ public:
     // One step of size dt.
     void advance(double dt);
     // dt from the Courant, viscous and gravity limits, capped by deltaT.
-    double stableTimeStep() const;
+    // The step's limit, and in limitKey the controlDict key of the limit that set it (stepAdvice).
+    double stableTimeStep(std::string& limitKey) const;
     std::string stepAdvice() const;
 
     const ParticleSet<D>& particles() const { return ps_; }
@@ -157,7 +158,7 @@ private:
     std::filesystem::file_time_type controlDictStamp_{};
     double nextWrite_ = 0;  // the write time the steps head for (run())
     bool extrapolatedGuess_ = false;  // mpsSolution pressure.initialGuess: extrapolated (the CPU step)
-    mutable std::string dtLimit_ = "deltaT";  // the controlDict key whose limit set the last time step
+    std::string dtLimit_ = "deltaT";          // the controlDict key whose limit set the last time step
     std::string goodDtLimit_ = "deltaT";      // ... the one from the last good state (stepAdvice)
     mutable int ppeWarnings_ = 0, viscousWarnings_ = 0;  // unconverged solves warned of (checkPpeSolve)
     std::string pendingAtRestart_;  // the start-only controlDict entries changed during the run (reported once)
