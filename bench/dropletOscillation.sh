@@ -1,37 +1,56 @@
 #!/usr/bin/env bash
 # The capillary oscillation of a 2D drop: the squareDroplet2D template with both fluids a twentieth as viscous
-# (mu 0.01), so that the square rings through several periods of its n = 4 shape mode before it settles. The
-# period of the mode's amplitude a4(t) = mean over the drop's particles of r^4 cos(4 theta) (about the centroid)
-# is compared with the inviscid linear theory of a cylindrical drop in an equally dense fluid (Rayleigh and Lamb,
-# with the outer fluid's inertia): omega_n^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3). Viscosity shifts the
-# frequency by gamma^2 / (2 omega^2), below 1 % here (a damping rate gamma of order n^2 nu / R^2 = 5-6 1/s against
-# omega_4 = 51 1/s); the square's large amplitude (its n = 4 part about 0.15 R) lengthens the period by an amount
-# this bench does not separate (of order a few per cent). So the ratio measures how fast the surface-tension force
-# of Eq. (14) restores a shape, which the static Laplace jump of squareDroplet2D does not. The amplitude's decay rate is fitted to the first six half-period peaks of |a4|.
-# Writes spacing,R_over_l0,steps,wall_time_s,period_s,period_theory_s,period_ratio,amplitude_decay_rate_per_s
-#   bench/dropletOscillation.sh [SPACINGS="0.02 0.01"] [OUT=bench/results/dropletOscillation.csv]
-# About 2 minutes on one core.
+# (mu 0.01), so that the drop rings through several periods of one shape mode before it settles.
+# SHAPE=square (default): the template's square, its n = 4 mode. SHAPE=ellipse: an ellipse of the square's area
+# with semi-axes R (1 +- EPS) (EPS = 0.1 by default; the `ellipse` region of generateDict), its n = 2 mode, the
+# classical small-amplitude test. The period of the mode's amplitude a_n(t) = mean over the drop's particles of
+# r^n cos(n theta) (about the centroid) is compared with the inviscid linear theory of a cylindrical drop in an
+# equally dense fluid (Rayleigh and Lamb, with the outer fluid's inertia):
+# omega_n^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3). Viscosity shifts the frequency by gamma^2 / (2 omega^2),
+# below 1 % here (a damping rate gamma of order n^2 nu / R^2 = 5-6 1/s against omega_4 = 51 1/s, omega_2 = 23 1/s);
+# the square's large amplitude (its n = 4 part about 0.15 R) lengthens the period by an amount this bench does not
+# separate (of order a few per cent), the ellipse's by about EPS^2. So the ratio measures how fast the
+# surface-tension force of Eq. (14) restores a shape, which the static Laplace jump of squareDroplet2D does not.
+# The amplitude's decay rate is fitted to the first six half-period peaks of |a_n|.
+# Writes shape,spacing,R_over_l0,steps,wall_time_s,period_s,period_theory_s,period_ratio,amplitude_decay_rate_per_s
+#   [SHAPE=square|ellipse] [EPS=0.1] bench/dropletOscillation.sh [SPACINGS="0.02 0.01"] [OUT=bench/results/dropletOscillation.csv]
+# About 2 minutes on one core (square; the ellipse's longer period takes 1.2 s of simulated time, 4 minutes).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 spacings="${1:-0.02 0.01}"
-out="${2:-$root/bench/results/dropletOscillation.csv}"
+shape="${SHAPE:-square}"
+eps="${EPS:-0.1}"
+case "$shape" in
+  square) mode=4; endTime=0.6 ;;
+  ellipse) mode=2; endTime=1.2 ;;
+  *) echo "dropletOscillation.sh: SHAPE is square or ellipse, not '$shape'" >&2; exit 1 ;;
+esac
+default_out="$root/bench/results/dropletOscillation.csv"
+[ "$shape" = square ] || default_out="$root/bench/results/dropletOscillation_$shape.csv"
+out="${2:-$default_out}"
 . "$root/etc/bashrc"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$(dirname "$out")"
-echo "spacing,R_over_l0,steps,wall_time_s,period_s,period_theory_s,period_ratio,amplitude_decay_rate_per_s" > "$out"
+echo "shape,spacing,R_over_l0,steps,wall_time_s,period_s,period_theory_s,period_ratio,amplitude_decay_rate_per_s" > "$out"
 for spacing in $spacings; do
   c="$work/drop_$spacing"
   cp -r "$root/caseTemplates/squareDroplet2D" "$c"
   mmpsDictionary -case "$c" system/generateDict -entry spacing -set "$spacing" > /dev/null
-  mmpsDictionary -case "$c" system/controlDict -entry endTime -set 0.6 > /dev/null
+  mmpsDictionary -case "$c" system/controlDict -entry endTime -set "$endTime" > /dev/null
+  if [ "$shape" = ellipse ]; then  # the square's area, R = 0.4 / sqrt(pi), the drop at the box's centre
+    axes=$(python3 -c "import math; R = 0.4 / math.sqrt(math.pi); print(f'{R * (1 + $eps):.6f}, {R * (1 - $eps):.6f}')")
+    sed -i "s/^  - {type: box, .*phase: droplet}/  - {type: ellipse, centre: [0.5, 0.5], semiAxes: [$axes], phase: droplet}/" \
+      "$c/system/generateDict"
+    grep -q "type: ellipse" "$c/system/generateDict" || { echo "the template's droplet region was not found" >&2; exit 1; }
+  fi
   mmpsDictionary -case "$c" system/controlDict -entry writeInterval -set 0.005 > /dev/null
   for phase in outer droplet; do
     mmpsDictionary -case "$c" constant/physicalProperties -entry "phases/$phase/mu" -set 0.01 > /dev/null
   done
   if ! { mmpsGenerate -case "$c" > "$c/log.mmpsGenerate" 2>&1 && mmpsSolver -case "$c" > "$c/log.mmpsSolver" 2>&1; }; then
     echo "l0 = $spacing: the run failed: $(grep -h 'error' "$c"/log.mmps* | tail -1 | cut -c1-160)"
-    echo "$spacing,failed,,,,,," >> "$out"
+    echo "$shape,$spacing,failed,,,,,," >> "$out"
     continue
   fi
   IFS=, read -r _ _ steps wall _ < <(tail -n 1 "$c/postProcessing/solverPerformance.csv")
@@ -39,10 +58,11 @@ for spacing in $spacings; do
   for entry in surfaceTension/0/sigma phases/droplet/rho phases/outer/rho; do
     props+=("$(mmpsDictionary -case "$c" constant/physicalProperties -entry "$entry")")
   done
-  python3 - "$c" "$spacing" "$steps" "$wall" "$root/utilities/python" "${props[@]}" >> "$out" <<'PY'
+  python3 - "$c" "$shape" "$mode" "$spacing" "$steps" "$wall" "$root/utilities/python" "${props[@]}" >> "$out" <<'PY'
 import sys
-case, spacing, steps, wall, pylib = sys.argv[1:6]
-sigma, rho_in, rho_out = (float(x) for x in sys.argv[6:9])
+case, shape, mode, spacing, steps, wall, pylib = sys.argv[1:8]
+sigma, rho_in, rho_out = (float(x) for x in sys.argv[8:11])
+n = int(mode)
 sys.path.insert(0, pylib)
 import numpy as np
 import mmpsPost as mp
@@ -52,24 +72,24 @@ series = [(float(t), mp.read_time(case, name)) for t, name in mp.list_times(case
 drops = [d["points"][(d["kind"] == 0) & (d["phase"] == 1)] for _, d in series]  # phase 1: the template's droplet
 R = np.sqrt(len(drops[0]) * l0 * l0 / np.pi)  # the drop's radius from its area at the start
 t = np.array([time for time, _ in series])
-a4 = np.empty(len(t))
+amplitude = np.empty(len(t))  # a_n, the mode's amplitude
 for k, drop in enumerate(drops):
     r = drop - drop.mean(axis=0)
-    a4[k] = np.mean(np.hypot(r[:, 0], r[:, 1]) ** 4 * np.cos(4 * np.arctan2(r[:, 1], r[:, 0])))
-crossings = np.array([t[i] - a4[i] * (t[i + 1] - t[i]) / (a4[i + 1] - a4[i])
-                      for i in range(len(t) - 1) if a4[i] * a4[i + 1] < 0])
+    amplitude[k] = np.mean(np.hypot(r[:, 0], r[:, 1]) ** n * np.cos(n * np.arctan2(r[:, 1], r[:, 0])))
+crossings = np.array([t[i] - amplitude[i] * (t[i + 1] - t[i]) / (amplitude[i + 1] - amplitude[i])
+                      for i in range(len(t) - 1) if amplitude[i] * amplitude[i + 1] < 0])
 period = 2 * np.mean(np.diff(crossings[:8])) if len(crossings) > 2 else float("nan")
-omega = np.sqrt(4 * 15 * sigma / ((rho_in + rho_out) * R ** 3))
-# the decay of |a4| at the peak of each half period (between two crossings), over the first six
+omega = np.sqrt(n * (n * n - 1) * sigma / ((rho_in + rho_out) * R ** 3))
+# the decay of |a_n| at the peak of each half period (between two crossings), over the first six
 peak_t, peak_a = [], []
 for lo, hi in zip(crossings[:-1], crossings[1:]):
     inside = np.flatnonzero((t > lo) & (t < hi))
     if inside.size == 0:  # two crossings within one written interval: noise, no peak
         continue
-    k = inside[np.argmax(np.abs(a4[inside]))]
-    peak_t.append(t[k]), peak_a.append(abs(a4[k]))
+    k = inside[np.argmax(np.abs(amplitude[inside]))]
+    peak_t.append(t[k]), peak_a.append(abs(amplitude[k]))
 decay = -np.polyfit(peak_t[:6], np.log(peak_a[:6]), 1)[0] if len(peak_t) > 2 else float("nan")
-print(",".join([spacing, f"{R / l0:.2f}", steps, wall, f"{period:.5f}", f"{2 * np.pi / omega:.5f}",
+print(",".join([shape, spacing, f"{R / l0:.2f}", steps, wall, f"{period:.5f}", f"{2 * np.pi / omega:.5f}",
                 f"{period * omega / (2 * np.pi):.4f}", f"{decay:.3f}"]))
 PY
   tail -n 1 "$out"

@@ -313,7 +313,7 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
         Region r;
         r.where = e.path();
         r.line = e.line();
-        r.type = e.at("type").asChoice({"box", "circle", "sphere", "cylinder", "bubbleLattice"});
+        r.type = e.at("type").asChoice({"box", "circle", "sphere", "ellipse", "ellipsoid", "cylinder", "polygon", "bubbleLattice"});
         const std::string dimName = std::to_string(g.dimension) + "D";
         if (r.type == "bubbleLattice") {
             for (Region& b : bubbleLattice(e, g, physics)) g.regions.push_back(b);
@@ -343,6 +343,31 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
             r.centre = vectorOfDim(e.at("centre"), g.dimension, "the case is " + dimName);
             r.radius = positive(e, "radius");
             for (int k = 0; k < g.dimension; ++k) lo[k] = r.centre[k] - r.radius, hi[k] = r.centre[k] + r.radius;
+        } else if (r.type == "ellipse" || r.type == "ellipsoid") {
+            if (r.type == "ellipse" && g.dimension != 2) e.at("type").fail("an ellipse is 2D; use ellipsoid in a 3D case");
+            if (r.type == "ellipsoid" && g.dimension != 3) e.at("type").fail("an ellipsoid is 3D; use ellipse in a 2D case");
+            e.allowKeys({"type", "centre", "semiAxes", "phase", "velocity", "empty"});
+            r.centre = vectorOfDim(e.at("centre"), g.dimension, "the case is " + dimName);
+            r.semiAxes = vectorOfDim(e.at("semiAxes"), g.dimension, "one semi-axis per axis of the " + dimName + " case");
+            for (int k = 0; k < g.dimension; ++k) {
+                if (!(r.semiAxes[k] > 0)) e.at("semiAxes").fail("expected positive semi-axes (m)");
+                lo[k] = r.centre[k] - r.semiAxes[k], hi[k] = r.centre[k] + r.semiAxes[k];
+            }
+        } else if (r.type == "polygon") {
+            if (g.dimension != 2) e.at("type").fail("a polygon is 2D; use box, sphere, ellipsoid or cylinder in a 3D case");
+            e.allowKeys({"type", "vertices", "phase", "velocity", "empty"});
+            const DictEntry vs = e.at("vertices");
+            if (!vs.isSequence() || vs.size() < 3)
+                vs.fail("expected a list of at least 3 points [x, y], the outline in order, e.g. [[0, 0], [1, 0], [0, 1]]");
+            for (std::size_t v = 0; v < vs.size(); ++v) r.vertices.push_back(vectorOfDim(vs[v], 2, "the case is 2D"));
+            double area2 = 0;  // twice the signed area: a degenerate outline fills nothing
+            for (std::size_t v = 0; v < r.vertices.size(); ++v) {
+                const auto& a = r.vertices[v];
+                const auto& b = r.vertices[(v + 1) % r.vertices.size()];
+                area2 += a[0] * b[1] - b[0] * a[1];
+                for (int k = 0; k < 2; ++k) lo[k] = v ? std::min(lo[k], a[k]) : a[k], hi[k] = v ? std::max(hi[k], a[k]) : a[k];
+            }
+            if (!(std::abs(area2) > 0)) vs.fail("the vertices enclose no area (all on one line)");
         } else {
             if (g.dimension != 3) e.at("type").fail("a cylinder is 3D; use box or circle in a 2D case");
             e.allowKeys({"type", "base", "axis", "radius", "phase", "velocity", "empty"});
@@ -488,7 +513,10 @@ CaseSettings readCase(const std::string& caseDir) {
     c.control = readControlDict(caseDir);
     c.schemes = readSchemes(caseDir);
     c.solution = readSolution(caseDir);
-    if (c.schemes.viscosityScheme == "implicit") c.viscositySolution = readSolution(caseDir, "viscosity");
+    // The viscosity block is checked even where the explicit scheme leaves it unused, so that a misspelt key in it
+    // is reported the first time, not when the scheme is switched.
+    const SolutionSettings viscositySolution = readSolution(caseDir, "viscosity");
+    if (c.schemes.viscosityScheme == "implicit") c.viscositySolution = viscositySolution;
     for (const auto& [name, cs] : c.schemes.soundSpeed) {
         const int k = c.physics.phaseIndex(name);
         if (k < 0)

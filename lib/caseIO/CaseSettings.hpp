@@ -137,9 +137,11 @@ struct SolutionSettings {
 };
 
 struct Region {
-    std::string type;             // box | circle | sphere | cylinder
+    std::string type;             // box | circle | sphere | ellipse | ellipsoid | cylinder | polygon
     std::vector<double> min, max; // box
-    std::vector<double> centre;   // circle, sphere
+    std::vector<double> centre;   // circle, sphere, ellipse, ellipsoid
+    std::vector<double> semiAxes; // ellipse, ellipsoid: along x, y (, z)
+    std::vector<std::vector<double>> vertices; // polygon (2D): the outline, in order
     std::vector<double> base, axis; // cylinder: base centre, axis vector (its length is the height)
     double radius = 0;
     bool empty = false;           // empty: removes particles (a free surface above the fluid)

@@ -39,6 +39,22 @@ bool inside(const Region& r, const Vec<D>& x) {
         for (int k = 0; k < D; ++k) d2 += (x[k] - r.centre[k]) * (x[k] - r.centre[k]);
         return d2 <= r.radius * r.radius;
     }
+    if (r.type == "ellipse" || r.type == "ellipsoid") {
+        double q = 0;
+        for (int k = 0; k < D; ++k) q += (x[k] - r.centre[k]) * (x[k] - r.centre[k]) / (r.semiAxes[k] * r.semiAxes[k]);
+        return q <= 1;
+    }
+    if (r.type == "polygon") {  // 2D: the even-odd rule, a ray from x along +x crossing the edges
+        bool in = false;
+        const std::size_t nv = r.vertices.size();
+        for (std::size_t a = 0, b = nv - 1; a < nv; b = a++) {
+            const auto &pa = r.vertices[a], &pb = r.vertices[b];
+            if ((pa[1] > x[1]) != (pb[1] > x[1]) &&
+                x[0] < pa[0] + (x[1] - pa[1]) * (pb[0] - pa[0]) / (pb[1] - pa[1]))
+                in = !in;
+        }
+        return in;
+    }
     // cylinder (3D only): projection on the axis within [0, 1], distance to the axis within the radius
     if constexpr (D == 3) {
         double len2 = 0, t = 0;

@@ -114,6 +114,20 @@ TEST_CASE("dictionary errors name file, key and what was expected", "[unit][dict
     SECTION("wrong shape for the dimension") {
         CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: sphere, centre: [0.1, 0.1], radius: 0.05, phase: water}\n"),
                        "a sphere is 3D; use circle"));
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: ellipsoid, centre: [0.1, 0.1], semiAxes: [0.05, 0.02], phase: water}\n"),
+                       "an ellipsoid is 3D; use ellipse"));
+    }
+    SECTION("ellipse and polygon geometry") {
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: ellipse, centre: [0.1, 0.1], semiAxes: [0.05], phase: water}\n"),
+                       "semiAxes"));
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: ellipse, centre: [0.1, 0.1], semiAxes: [0.05, 0], phase: water}\n"),
+                       "expected positive semi-axes"));
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: polygon, vertices: [[0, 0], [0.1, 0]], phase: water}\n"),
+                       "at least 3 points"));
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: polygon, vertices: [[0, 0], [0.1, 0], [0.2, 0]], phase: water}\n"),
+                       "enclose no area"));
+        CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: polygon, vertices: [[0, 0], [0.1, 0], [0.1, 9]], phase: water}\n"),
+                       "outside the domain"));
     }
     SECTION("unknown choice") {
         CHECK(contains(errorOf(ctl, "endTime: 1\ndeltaT: 0.1\nwriteInterval: 1\nbackend: gpu\n"),

@@ -69,6 +69,56 @@ TEST_CASE("generator: later regions override earlier ones, empty regions remove 
     CHECK(air + water < 1000);  // the cylinder emptied some sites
 }
 
+TEST_CASE("generator: ellipse, ellipsoid and polygon regions hold exactly their lattice sites", "[unit][generate]") {
+    auto files = mmps::test::damBreakDictionaries();
+    files["system/generateDict"] =
+        "spacing: 0.05\ndomain: {min: [0, 0], max: [1, 1]}\nregions:\n"
+        "  - {type: box, min: [0, 0], max: [1, 1], phase: water}\n"
+        "  - {type: ellipse, centre: [0.5, 0.3], semiAxes: [0.3, 0.15], phase: air}\n"
+        // a triangle with a notch (a non-convex outline, clockwise): the even-odd rule
+        "  - {type: polygon, vertices: [[0.1, 0.6], [0.5, 0.95], [0.9, 0.6], [0.5, 0.75]], phase: air}\n";
+    files["constant/physicalProperties"] = "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
+    CaseFixture c(files);
+    const CaseSettings s = readCase(c.dir());
+    const ParticleSet<2> ps = generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
+    // The same test written independently: inside the ellipse, or inside the notched triangle (above both lower
+    // edges through (0.5, 0.75), below both upper edges through (0.5, 0.95)).
+    auto expectAir = [](double x, double y) {
+        const double q = (x - 0.5) * (x - 0.5) / 0.09 + (y - 0.3) * (y - 0.3) / 0.0225;
+        const double dx = std::abs(x - 0.5);
+        const bool triangle = y < 0.95 - dx * 0.35 / 0.4 && y > 0.75 - dx * 0.15 / 0.4 && dx < 0.4;
+        return q <= 1 || triangle;
+    };
+    std::size_t air = 0, expected = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.kind[i] != fluidKind) continue;
+        const bool want = expectAir(ps.position[i][0], ps.position[i][1]);
+        CHECK((ps.phase[i] == 1) == want);
+        air += ps.phase[i] == 1, expected += want;
+    }
+    CHECK(air == expected);
+    CHECK(air > 60);
+
+    files["system/generateDict"] =
+        "spacing: 0.1\ndomain: {min: [0, 0, 0], max: [1, 1, 1]}\nregions:\n"
+        "  - {type: box, min: [0, 0, 0], max: [1, 1, 1], phase: water}\n"
+        "  - {type: ellipsoid, centre: [0.5, 0.5, 0.5], semiAxes: [0.4, 0.2, 0.3], phase: air}\n";
+    files["constant/physicalProperties"] = "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
+    CaseFixture c3(files);
+    const CaseSettings s3 = readCase(c3.dir());
+    const ParticleSet<3> ps3 = generateParticles<3>(s3.generate, latticeBox(s3.generate, s3.schemes));
+    std::size_t air3 = 0, sites = 0;
+    for (std::size_t i = 0; i < ps3.size(); ++i) air3 += ps3.kind[i] == fluidKind && ps3.phase[i] == 1;
+    for (int a = 0; a < 10; ++a)
+        for (int b = 0; b < 10; ++b)
+            for (int k = 0; k < 10; ++k) {
+                const double x = 0.05 + 0.1 * a - 0.5, y = 0.05 + 0.1 * b - 0.5, z = 0.05 + 0.1 * k - 0.5;
+                sites += x * x / 0.16 + y * y / 0.04 + z * z / 0.09 <= 1;
+            }
+    CHECK(air3 == sites);
+    CHECK(air3 > 20);
+}
+
 TEST_CASE("generator: Taylor-Green vortices on top of the region's velocity, anchored at the box's corner", "[unit][generate]") {
     auto files = mmps::test::damBreakDictionaries();
     files["system/generateDict"] =
