@@ -34,7 +34,8 @@ for spacing in $spacings; do
   [ -z "${VISCOUS_STRESS:-}" ] ||
     mmpsDictionary -case "$c" system/mpsSchemes -entry viscosity/stress -set "$VISCOUS_STRESS" > /dev/null
   [ -z "${MAX_CAPILLARY:-}" ] || mmpsDictionary -case "$c" system/controlDict -entry maxCapillary -set "$MAX_CAPILLARY" > /dev/null
-  # The template's Allrun compares with the case-2 references; its numbers are not used here, only its CSV.
+  # The template's Allrun recognises case 1 from the properties (risingBubble.py) and compares it with the same
+  # TP2D values in its validation.csv; this script gathers the spacings into one CSV from risingBubble.csv.
   if ! "$c/Allrun" > "$c/log.Allrun" 2>&1 || [ ! -f "$c/postProcessing/risingBubble.csv" ]; then
     echo "l0 = $spacing: the run failed: $(grep -h 'error' "$c/log.mmpsSolver" | tail -1 | cut -c1-160)"
     echo "$spacing,failed,,,,,,,,,,,," >> "$out"

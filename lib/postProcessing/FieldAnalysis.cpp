@@ -94,17 +94,25 @@ std::vector<PressureJump> pressureJumps(const ParticleSet<D>& ps, const std::vec
         // area runs about 2 % larger at R = 9 l0).
         const double volume = b.particles * std::pow(l0, D);
         r.radius = D == 2 ? std::sqrt(volume / M_PI) : std::cbrt(3 * volume / (4 * M_PI));
+        // Each particle's pressure less its phase's hydrostatic head from the centroid, rho g . (x - x_c): both
+        // means then refer to the centroid's height, also where the outer shell is cut by a wall or a surface and
+        // its particles' mean height is not the centroid's (a bubble near the floor: +280 % without it).
+        auto atCentroid = [&](int i) {
+            double head = 0;
+            for (int k = 0; k < D && k < int(phys.gravity.size()); ++k) head += phys.gravity[k] * (ps.position[i][k] - b.centroid[k]);
+            return ps.pressure[i] - phys.phases[ps.phase[i]].rho * head;
+        };
         double in = 0, outside = 0;
         for (std::int64_t id : b.ids) {
             const int i = index.at(id);
-            if (!nearInterface[i]) in += ps.pressure[i], ++r.inside;
+            if (!nearInterface[i]) in += atCentroid(i), ++r.inside;
         }
         std::map<int, int> shellPhases;
         const double r0 = r.radius + cut, r1 = 2 * r.radius + cut;
         for (int i = 0; i < n; ++i) {
             if (ps.kind[i] != fluidKind || ps.phase[i] == phase || nearInterface[i]) continue;
             const double d = std::sqrt(norm2(ps.position[i] - b.centroid));
-            if (d > r0 && d <= r1) outside += ps.pressure[i], ++r.outside, ++shellPhases[ps.phase[i]];
+            if (d > r0 && d <= r1) outside += atCentroid(i), ++r.outside, ++shellPhases[ps.phase[i]];
         }
         r.pInside = r.inside ? in / r.inside : nan;
         r.pOutside = r.outside ? outside / r.outside : nan;

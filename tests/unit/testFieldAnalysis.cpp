@@ -83,6 +83,27 @@ TEST_CASE("pressure jump ignores a linear hydrostatic field through a symmetric 
     CHECK(jumps[0].jump == Approx(5.0).margin(0.05));  // 1 % of the jump, against 980 Pa across the shell
 }
 
+TEST_CASE("pressure jump takes out the hydrostatic head where a wall cuts the outer shell", "[fieldAnalysis]") {
+    const int m = 80;
+    const double R = 12 * l0;
+    const Vec<2> c{40 * l0, 18 * l0};  // the shell (R + 4 l0 to 2 R + 4 l0) reaches below the floor at y = 0
+    ParticleSet<2> ps = lattice(m, [&](const Vec<2>& x) { return norm2(x - c) < R * R ? 1 : 0; });
+    // Hydrostatic in both phases (rho 1000 and 100, Hysing case 1's ratio); the gas 5 Pa above the liquid at c.
+    const double g = 9.81, H = m * l0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double y = ps.position[i][1];
+        ps.pressure[i] = ps.phase[i] == 0 ? 1000 * g * (H - y) : 1000 * g * (H - c[1]) + 5.0 - 100 * g * (y - c[1]);
+    }
+    BubbleSettings s;
+    s.phase = 1;
+    auto bubbles = findBubbles<2>(ps, l0, Vec<2>{0, 1}, s);
+    REQUIRE(bubbles.size() == 1);
+    const auto jumps = pressureJumps<2>(ps, bubbles, twoPhases(1000, 100, 0.07, {0, -g}), 1, l0, 4.0);
+    REQUIRE(jumps.size() == 1);
+    CHECK(jumps[0].jump == Approx(5.0).margin(1e-6));  // exact: every particle is referred to the centroid's height
+    CHECK(jumps[0].pOutside == Approx(1000 * g * (H - c[1])).epsilon(1e-12));
+}
+
 TEST_CASE("kernel sampling is exact for constant fields and for linear ones at lattice-symmetric points", "[fieldAnalysis]") {
     const int m = 30;
     ParticleSet<2> ps = lattice(m, [](const Vec<2>& x) { return x[0] < 15 * l0 ? 0 : 1; });

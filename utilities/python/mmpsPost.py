@@ -46,6 +46,51 @@ def _fmt(x):
     return f"{float(x):.10g}"
 
 
+# ------------------------------------------------------------------------------------------------------ dictionaries
+def _mmps_dictionary():
+    """The mmpsDictionary application: on PATH (etc/bashrc), else in this source tree's build/bin."""
+    import shutil
+    found = shutil.which("mmpsDictionary")
+    if found:
+        return found
+    built = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "bin", "mmpsDictionary")
+    if os.path.isfile(built):
+        return built
+    raise PostError("mmpsDictionary not found: source etc/bashrc of the mmps tree (it puts the applications on PATH)")
+
+
+def dictionary_entry(case_dir, file, entry):
+    """The text of one dictionary entry (mmpsDictionary's output), None where the entry is absent."""
+    import subprocess
+    r = subprocess.run([_mmps_dictionary(), "-case", case_dir, file, "-entry", entry], capture_output=True, text=True)
+    return r.stdout.strip() if r.returncode == 0 else None
+
+
+def physical_properties(case_dir):
+    """constant/physicalProperties as {'gravity': array, 'phases': [(name, rho, mu)], 'sigma': {(a, b): sigma}}."""
+    def numbers(text):
+        return [float(x) for x in text.strip("[] ").split(",")]
+    f = "constant/physicalProperties"
+    gravity = dictionary_entry(case_dir, f, "gravity")
+    phases_text = dictionary_entry(case_dir, f, "phases")
+    if gravity is None or phases_text is None:
+        raise PostError(f"{case_dir}/{f}: gravity and phases expected")
+    phases = []
+    for line in phases_text.splitlines():
+        if line and not line.startswith((" ", "#")) and ":" in line:
+            name = line.split(":")[0].strip()
+            phases.append((name, float(dictionary_entry(case_dir, f, f"phases/{name}/rho")),
+                           float(dictionary_entry(case_dir, f, f"phases/{name}/mu"))))
+    sigma = {}
+    for k in range(len(phases) * len(phases)):
+        between = dictionary_entry(case_dir, f, f"surfaceTension/{k}/between")
+        if between is None:
+            break
+        a, b = (x.strip() for x in between.strip("[] ").split(","))
+        sigma[(a, b)] = sigma[(b, a)] = float(dictionary_entry(case_dir, f, f"surfaceTension/{k}/sigma"))
+    return {"gravity": np.array(numbers(gravity)), "phases": phases, "sigma": sigma}
+
+
 # ---------------------------------------------------------------------------------------------------------- reading
 def list_times(case_dir):
     """[(time, time_name)] from case_dir/particles.pvd, sorted by time; a time listed twice keeps its last entry."""

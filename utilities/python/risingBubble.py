@@ -12,6 +12,13 @@ risingBubble_{centroid,velocity,circularity}.png (3D: risingBubble_sphericity.pn
 risingBubble_snapshots.png (3D: the particles in the section z = mid-depth) and, in 2D, risingBubble_shape.png
 (the bubble at the last time over the reference outlines at t = 3).
 
+The benchmark is identified from the case's dictionaries: its density and viscosity ratios, Re = rho_1 sqrt(g d) d /
+mu_1 and Eo = rho_1 g d^2 / sigma (d the bubble's diameter at the start) within 3 % of Hysing's case 1 (10, 10, 35,
+10) or case 2 (1000, 100, 35, 125). Case 2 is compared with the reference series (-reference); case 1 with TP2D's
+published benchmark values (y_c(3), v_max and its time, the least circularity and its time; no series ship with
+mmps); any other case is measured and written without reference values, with a warning. Heights and rise
+velocities are taken along -g, whichever axis it is.
+
 Validation rows. 2D, against TP2D: y_c_3, y_c_end, v_max1 and t_v_max1 (t <= 1.4), v_max2 and t_v_max2 (1.4 to 3;
 runs reaching t = 2.5), v_c_L1, v_noise_rms, area_change, circularity_end, circularity_min, bubbles_end.
 3D, against DROPS: y_c_3, y_c_end, v_max, t_v_max, v_c_L1, v_noise_rms, volume_change, sphericity_end,
@@ -30,19 +37,27 @@ import mmpsPost as mp
 
 # Published values (../shared/reference/README.md): Hysing et al. 2009, case 2, TP2D level 8; Adelsberger et al.
 # 2014, test case 2, DROPS (v_max and its time from DROPS' full-resolution series, dt = 0.001, as the reference
-# files' headers state; y_c(3) the file's value at t = 3).
+# files' headers state; y_c(3) the file's value at t = 3). Hysing et al. 2009, case 1, TP2D's benchmark quantities
+# (their Table of case 1: y_c(3) 1.0813, v_max 0.2417 at t = 0.9213, least circularity 0.9013 at t = 1.9041).
 TP2D = {"y_c_3": 1.1380, "v_max1": 0.2524, "t_v_max1": 0.733, "v_max2": 0.2434, "t_v_max2": 2.071}
 DROPS = {"y_c_3": 1.45062065125, "v_max": 0.370167, "t_v_max": 0.536}
+TP2D_CASE1 = {"y_c_3": 1.0813, "v_max": 0.2417, "t_v_max": 0.9213, "circularity_min": 0.9013, "t_circularity_min": 1.9041}
+# The benchmarks' dimensionless groups: density and viscosity ratio, Re, Eo (Hysing et al. 2009, Table I).
+CASE_GROUPS = {1: (10.0, 10.0, 35.0, 10.0), 2: (1000.0, 100.0, 35.0, 125.0)}
 HYSING_CODES = {1: "TP2D", 2: "FreeLIFE", 3: "MooNMD"}
 ADELSBERGER_CODES = ("DROPS", "NaSt3D", "OpenFOAM")
 
 
-def read_bubbles(case, dim):
-    """array(time, volume, shape, y_c, v_mean, bubbles) over the whole dispersed phase at each sampled time."""
-    data = mp.read_post_csv(case, "bubbles.csv", ("time", "volume", "y", "v", "surface", "particles"))
+def read_bubbles(case, dim, up):
+    """array(time, volume, shape, y_c, v_mean, bubbles) over the whole dispersed phase at each sampled time; y_c and
+    v_mean along the unit vector up."""
+    data = mp.read_post_csv(case, "bubbles.csv", ("time", "volume", "x", "y", "z", "u", "v", "w", "surface", "particles"))
+    height = sum(c * data[k] for c, k in zip(up, "xyz"))
+    rise = sum(c * data[k] for c, k in zip(up, "uvw"))
     rows = []
     for t in np.unique(data["time"]):
-        b = data[data["time"] == t]
+        at = data["time"] == t
+        b = data[at]
         n = b["particles"].sum()
         vol, surf = b["volume"].sum(), b["surface"].sum()
         if surf <= 0:
@@ -51,7 +66,7 @@ def read_bubbles(case, dim):
             shape = 2 * np.sqrt(np.pi * vol) / surf
         else:
             shape = np.pi ** (1 / 3) * (6 * vol) ** (2 / 3) / surf
-        rows.append((t, vol, shape, (b["particles"] * b["y"]).sum() / n, (b["particles"] * b["v"]).sum() / n, len(b)))
+        rows.append((t, vol, shape, (b["particles"] * height[at]).sum() / n, (b["particles"] * rise[at]).sum() / n, len(b)))
     return np.array(rows)
 
 
@@ -80,13 +95,35 @@ def read_references(ref_dir, dim):
     return refs
 
 
+def identify(case, dim, area0):
+    """(Hysing case number or None, text): the benchmark whose groups the case's dictionaries have (module doc)."""
+    props = mp.physical_properties(case)
+    phases = sorted(props["phases"], key=lambda p: -p[1])
+    g = float(np.linalg.norm(props["gravity"]))
+    if len(phases) != 2 or g <= 0:
+        return None, f"{len(phases)} phases, |g| = {g:g}"
+    (heavy, rho1, mu1), (light, rho2, mu2) = phases
+    d = 2 * np.sqrt(area0 / np.pi) if dim == 2 else (6 * area0 / np.pi) ** (1 / 3)
+    sigma = props["sigma"].get((heavy, light), 0.0)
+    groups = (rho1 / rho2, mu1 / mu2 if mu2 > 0 else np.inf, rho1 * np.sqrt(g * d) * d / mu1 if mu1 > 0 else np.inf,
+              rho1 * g * d * d / sigma if sigma > 0 else np.inf)
+    text = "density ratio {:.4g}, viscosity ratio {:.4g}, Re {:.4g}, Eo {:.4g}".format(*groups)
+    for number, want in CASE_GROUPS.items():
+        if all(abs(have / ref - 1) <= 0.03 for have, ref in zip(groups, want)):
+            return number, text
+    return None, text
+
+
 def peak(t, v, lo, hi):
-    """Largest value of v on [lo, hi] and its time, refined by a parabola through the three samples around it."""
+    """Largest value of v on [lo, hi] and its time, refined by a parabola through the three samples around it;
+    (None, None) where the largest value is at an end of the window (the curve rises or falls through it: no peak)."""
     m = (t >= lo) & (t <= hi)
     if m.sum() < 3:
         return None, None
     idx = np.flatnonzero(m)
     k = idx[np.argmax(v[idx])]
+    if k == idx[0] or k == idx[-1]:
+        return None, None
     if 0 < k < len(t) - 1:
         a, b, c = np.polyfit(t[k - 1:k + 2], v[k - 1:k + 2], 2)
         if a < 0:
@@ -108,50 +145,69 @@ def relative_l1(t, v, t_ref, v_ref, end):
     return _trapezoid(np.abs(v[m] - vr), t[m]) / _trapezoid(np.abs(vr), t[m])
 
 
-def validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, ref):
-    """The validation.csv rows of the benchmark of dimension dim, against ref (TP2D or DROPS series)."""
+def benchmark(dim, case_number, end):
+    """What the case is compared with: name, published values, peak windows (suffix, lo, hi) and whether the
+    reference series apply. case_number: Hysing's case (identify), None for a case that is neither."""
+    if case_number == 2:
+        if dim == 2:  # the two peaks of Hysing's case 2 (the second only for runs reaching t = 2.5)
+            return {"name": "Hysing case 2", "published": TP2D, "series": True,
+                    "peaks": [("1", 0.0, 1.4)] + ([("2", 1.4, 3.0)] if end >= 2.5 else [])}
+        return {"name": "Adelsberger case 2 (3D)", "published": DROPS, "series": True, "peaks": [("", 0.0, 3.0)]}
+    if case_number == 1 and dim == 2:
+        return {"name": "Hysing case 1", "published": TP2D_CASE1, "series": False, "peaks": [("", 0.0, 3.0)]}
+    name = "Adelsberger case 1 properties (3D)" if case_number == 1 else "not a benchmark case"
+    return {"name": name, "published": {}, "series": False, "peaks": [("", 0.0, end)]}
+
+
+def validation_rows(dim, bench, t, vol, shape, yc, vc, v_mean, count, ref):
+    """The validation.csv rows of the case, against bench's published values and, where bench["series"], the
+    reference code's series ref (TP2D or DROPS); quantities without a reference get none."""
     end = t[-1]
-    published = TP2D if dim == 2 else DROPS
+    published = bench["published"]
     # The benchmark's start, so that a case whose bubble starts elsewhere or with another size shows it in its
     # rows (and a warning) instead of comparing another problem with the reference as if it were this one.
-    start = [("start_y_c", yc[0], ref["centroid"][1][0]), ("start_" + ("area" if dim == 2 else "volume"), vol[0],
-                                                               np.pi * 0.25 ** 2 if dim == 2 else 4 / 3 * np.pi * 0.25 ** 3)]
+    start = [("start_y_c", yc[0], 0.5), ("start_" + ("area" if dim == 2 else "volume"), vol[0],
+                                          np.pi * 0.25 ** 2 if dim == 2 else 4 / 3 * np.pi * 0.25 ** 3)]
     rows = [(q, v, r, mp.rel_error(v, r)) for q, v, r in start]
-    if any(abs(v / r - 1) > 0.05 for _, v, r in start):
+    if published and any(abs(v / r - 1) > 0.05 for _, v, r in start):
         print(f"warning: the bubble starts at y_c = {yc[0]:.4g} with {start[1][0][6:]} {vol[0]:.4g}, the benchmark's at "
               f"{start[0][2]:.4g} and {start[1][2]:.4g}: this case is not the benchmark, and its rows against the "
               "reference compare different problems")
+
+    def row(quantity, value, reference):
+        rows.append((quantity, value, reference, None if reference is None else mp.rel_error(value, reference)))
+
     if end >= 3.0 - 1e-6:
-        y3 = np.interp(3.0, t, yc)
-        rows.append(("y_c_3", y3, published["y_c_3"], mp.rel_error(y3, published["y_c_3"])))
+        row("y_c_3", np.interp(3.0, t, yc), published.get("y_c_3"))
     else:
         print(f"warning: the run ends at t = {end:g}, before t = 3: no y_c(3)")
-    y_end_ref = np.interp(end, *ref["centroid"])
-    rows.append(("y_c_end", yc[-1], y_end_ref, mp.rel_error(yc[-1], y_end_ref)))
-    # 2D: the two peaks of Hysing's case 2 (the second only for runs reaching t = 2.5); 3D: the one peak.
-    if dim == 2:
-        peaks = [("1", 0.0, 1.4)] + ([("2", 1.4, 3.0)] if end >= 2.5 else [])
-    else:
-        peaks = [("", 0.0, 3.0)]
-    for suffix, lo, hi in peaks:
+    row("y_c_end", yc[-1], np.interp(end, *ref["centroid"]) if bench["series"] else None)
+    for suffix, lo, hi in bench["peaks"]:
         # A run that stops before the reference peak is well past has no peak yet, only its last velocity.
-        closes = min(hi, 1.5 * published[f"t_v_max{suffix}"])
+        key = f"v_max{suffix}"
+        closes = min(hi, 1.5 * published[f"t_{key}"]) if key in published else hi
         if end < closes:
-            print(f"warning: the run ends at t = {end:g}, before t = {closes:g}: no v_max{suffix}")
+            print(f"warning: the run ends at t = {end:g}, before t = {closes:g}: no {key}")
             continue
         vmax, tmax = peak(t, vc, lo, hi)
-        rows.append((f"v_max{suffix}", vmax, published[f"v_max{suffix}"], mp.rel_error(vmax, published[f"v_max{suffix}"])))
-        rows.append((f"t_v_max{suffix}", tmax, published[f"t_v_max{suffix}"],
-                     mp.rel_error(tmax, published[f"t_v_max{suffix}"])))
-    rows.append(("v_c_L1", relative_l1(t, vc, *ref["velocity"], end), 0.0, None))
+        if vmax is None:
+            print(f"warning: the rise velocity has no peak between t = {lo:g} and {min(hi, end):g} (its largest "
+                  f"value is at an end of that window): no {key}")
+            continue
+        row(key, vmax, published.get(key))
+        row(f"t_{key}", tmax, published.get(f"t_{key}"))
+    if bench["series"]:
+        rows.append(("v_c_L1", relative_l1(t, vc, *ref["velocity"], end), 0.0, None))
     rows.append(("v_noise_rms", float(np.sqrt(np.mean((v_mean - vc) ** 2))), None, None))
     rows.append(("area_change" if dim == 2 else "volume_change", np.max(np.abs(vol / vol[0] - 1)), 0.0, None))
     name = "circularity" if dim == 2 else "sphericity"
-    shape_ref = np.interp(end, *ref["shape"])
-    rows.append((f"{name}_end", shape[-1], shape_ref, mp.rel_error(shape[-1], shape_ref)))
-    if dim == 3:
+    row(f"{name}_end", shape[-1], np.interp(end, *ref["shape"]) if bench["series"] else None)
+    if dim == 3 and bench["series"]:
         rows.append(("sphericity_L1", relative_l1(t, shape, *ref["shape"], end), 0.0, None))
-    rows.append((f"{name}_min", shape[int(np.argmin(shape))], None, None))
+    k = int(np.argmin(shape))
+    row(f"{name}_min", shape[k], published.get(f"{name}_min") if end >= 3.0 - 1e-6 else None)
+    if f"t_{name}_min" in published and end >= 3.0 - 1e-6:
+        row(f"t_{name}_min", t[k], published[f"t_{name}_min"])
     rows.append(("bubbles_end", count[-1], None, None))
     return rows
 
@@ -165,7 +221,7 @@ def plot_shape_2d(case, ref_dir, out, plt):
     g = ph == np.bincount(ph).argmin()
     fig, ax = plt.subplots(figsize=(4, 6))
     ax.scatter(x[g, 0], x[g, 1], s=2, c="tab:red", label=f"mmps gas particles, t = {tl:g}")
-    for f in sorted(glob.glob(os.path.join(ref_dir, "hysing_c2g*s_featflow_shape_t3.txt"))):
+    for f in sorted(glob.glob(os.path.join(ref_dir, "hysing_c2g*s_featflow_shape_t3.txt"))) if ref_dir else []:
         seg = np.loadtxt(f)
         code = HYSING_CODES[int(re.search(r"c2g(\d)", f).group(1))]
         xs = np.full((len(seg) // 2) * 3, np.nan)
@@ -196,12 +252,24 @@ def main():
     out = os.path.join(a.case, "postProcessing")
     first = mp.read_time(a.case, mp.list_times(a.case)[0][1])["points"]
     dim = mp.dimension(first)
-    series = read_bubbles(a.case, dim)
+    props = mp.physical_properties(a.case)
+    up = -props["gravity"] / np.linalg.norm(props["gravity"]) if np.linalg.norm(props["gravity"]) > 0 else \
+        np.eye(dim)[1]
+    up = np.pad(up, (0, 3 - len(up)))
+    series = read_bubbles(a.case, dim, up)
     if len(series) < 3:
         raise mp.PostError(f"{a.case}/postProcessing/bubbles.csv: {len(series)} sampled time(s); the rise velocity needs "
                            "at least 3 (the bubbles function object of system/controlDict samples in-run)")
-    refs = read_references(a.reference, dim)
     t, vol, shape, yc, v_mean, count = series.T
+    case_number, groups = identify(a.case, dim, vol[0])
+    bench = benchmark(dim, case_number, t[-1])
+    print(f"{bench['name']}: {groups}")
+    if case_number is None:
+        print("warning: these groups are not those of Hysing et al.'s case 1 (10, 10, 35, 10) or case 2 (1000, 100, 35, "
+              "125): the rows are measured values without a reference")
+    elif not bench["series"]:
+        print(f"note: {bench['name']}: compared with the published benchmark values only (no reference series)")
+    refs = read_references(a.reference, dim) if bench["series"] else {}
     # The rise velocity compared is dy_c/dt (central differences of the sampled centroid): the particles' mean
     # velocity averaged over the sampling interval. The instantaneous particle mean (v_mean) carries the
     # step-to-step particle noise of the light phase (about +-0.02 m/s); both are written and plotted.
@@ -209,18 +277,18 @@ def main():
     series = np.column_stack([t, vol, shape, yc, vc, count, v_mean])
     mp.write_csv(os.path.join(out, "risingBubble.csv"),
                  ("time", "area", "circularity", "y_c", "v_c", "bubbles", "v_particle_mean"), series.tolist())
-    main_ref = next(v for k, v in refs.items() if k.startswith("TP2D" if dim == 2 else "DROPS"))
-    rows = validation_rows(dim, t, vol, shape, yc, vc, v_mean, count, main_ref)
+    main_ref = next((v for k, v in refs.items() if k.startswith("TP2D" if dim == 2 else "DROPS")), None)
+    rows = validation_rows(dim, bench, t, vol, shape, yc, vc, v_mean, count, main_ref)
     mp.write_validation(a.case, rows, mp.read_solver_wall_time(a.case))
 
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     label = f"mmps, l0 = {mp.estimate_spacing(first):.3g}"
-    bench = "Hysing case 2" if dim == 2 else "Adelsberger case 2 (3D)"
     shape_name = "circularity" if dim == 2 else "sphericity"
     lost = ~(vol >= 0.5 * vol[0])
-    for key, col, name, what in (("centroid", 3, "centroid", "centroid height y_c [m]"),
+    axis = "xyz"[int(np.argmax(np.abs(up)))]
+    for key, col, name, what in (("centroid", 3, "centroid", f"centroid height {axis}_c [m]"),
                                  ("velocity", 4, "velocity", "rise velocity v_c [m/s]"),
                                  ("shape", 2, shape_name, shape_name)):
         fig, ax = plt.subplots(figsize=(6, 4))
@@ -232,13 +300,13 @@ def main():
         if lost.any():  # the bubble has dispersed: what is measured there is not the benchmark's bubble
             ax.axvspan(t[np.argmax(lost)], t[-1], color="0.85", zorder=0, label="mmps: contour volume < 50 % of the initial")
         ax.set_xlabel("t [s]"), ax.set_ylabel(what), ax.legend(fontsize=8), ax.grid(alpha=0.3)
-        ax.set_title(f"{bench}: {what.split(' [')[0]}")
+        ax.set_title(f"{bench['name']}: {what.split(' [')[0]}")
         fig.tight_layout()
         fig.savefig(os.path.join(out, f"risingBubble_{name}.png"), dpi=110)
         plt.close(fig)
 
-    if dim == 2:
-        plot_shape_2d(a.case, a.reference, out, plt)
+    if dim == 2:  # the bubble at the end, over the reference outlines at t = 3 where the case is Hysing's case 2
+        plot_shape_2d(a.case, a.reference if bench["series"] else None, out, plt)
     # Snapshots laid out like the paper's Figs. 11 and 13 (3D: the section through the middle of the box).
     want = [float(s) for s in a.snapshots.split(",") if s.strip()]
     mp.plot_phase_snapshots(a.case, want, os.path.join(out, "risingBubble_snapshots.png"),
