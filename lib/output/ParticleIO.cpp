@@ -452,7 +452,18 @@ std::vector<std::pair<std::string, double>> selectTimes(const std::string& caseD
             bool found = false;
             for (const auto& t : all)
                 if (std::abs(t.second - want) <= 1e-9 * std::max(1.0, std::abs(want))) chosen.push_back(t), found = true;
-            if (!found) throw InputError("option -time: case '" + caseDir + "' has no time directory " + timeName(want));
+            if (!found) {  // name the written times on either side, so that the user can pick one
+                std::string near;
+                for (std::size_t k = 0; k < all.size(); ++k)
+                    if (all[k].second > want || k + 1 == all.size()) {
+                        if (k > 0 && all[k].second > want) near = all[k - 1].first + " and ";
+                        near += all[k].first;
+                        break;
+                    }
+                throw InputError("option -time: case '" + caseDir + "' has no time directory " + timeName(want) +
+                                 "; nearest written: " + near + " (" + std::to_string(all.size()) +
+                                 " written times from " + all.front().first + " to " + all.back().first + ")");
+            }
             start = comma + 1;
         }
         std::sort(chosen.begin(), chosen.end(), [](auto& x, auto& y) { return x.second < y.second; });

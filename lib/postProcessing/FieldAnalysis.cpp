@@ -150,8 +150,12 @@ std::string pressureJumpCsvRows(double t, const std::vector<PressureJump>& jumps
 const char* energyCsvHeader() { return "time,kinetic,potential,mechanical,lowest,dissipation_rate_percent"; }
 
 // Eq. (27): R_ED = (E_M - E_0) / (E_0 - E_lowest), in per cent.
+// NaN where E_0 - E_lowest is below dissipationRateMinimumShare of |E_0| + |E_lowest|: a scene that starts
+// separated and at rest has no energy to dissipate, and the ratio would be round-off over round-off.
 double dissipationRatePercent(const MechanicalEnergy& e, double e0) {
-    return e0 - e.lowest != 0 ? 100 * (e.total - e0) / (e0 - e.lowest) : 0.0;
+    const double available = e0 - e.lowest;
+    if (!(available > dissipationRateMinimumShare * (std::abs(e0) + std::abs(e.lowest)))) return nan;
+    return 100 * (e.total - e0) / available;
 }
 
 std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0) {

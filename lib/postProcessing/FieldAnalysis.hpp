@@ -52,8 +52,10 @@ struct MechanicalEnergy {
 };
 // energy.csv of mmpsEnergy and the energy function object; e0: E_M at the first time (R_ED, Eq. 27).
 const char* energyCsvHeader();
-std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0);
+// The least E_0 - E_lowest, as a share of |E_0| + |E_lowest|, for which R_ED (Eq. 27) is defined.
+inline constexpr double dissipationRateMinimumShare = 1e-4;
 double dissipationRatePercent(const MechanicalEnergy& e, double e0);
+std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0);
 
 template <int D>
 MechanicalEnergy mechanicalEnergy(const ParticleSet<D>& ps, const PhysicalProperties& phys, const GenerateSettings& g);

@@ -39,11 +39,13 @@ def surge_front(points, spacing, min_neighbours=3, radius=2.1):
 
 
 def far_wall(data):
-    """x of the far wall's inner wall-particle layer: the smallest x of wall particles right of the fluid and at
-    the fluid's height at t = 0 (inf when there is none)."""
+    """x of the far wall's inner wall-particle layer: the smallest x of wall particles right of the fluid and within
+    the fluid's height range at t = 0 (inf when there is none)."""
     fluid = data["points"][data["kind"] == mp.KIND_FLUID]
     wall = data["points"][data["kind"] == mp.KIND_WALL]
-    right = wall[(wall[:, 0] > fluid[:, 0].max()) & (wall[:, 1] >= fluid[:, 1].min())]
+    # at the column's height: the floor and the lid (also right of the fluid) are not the far wall
+    height = (wall[:, 1] >= fluid[:, 1].min()) & (wall[:, 1] <= fluid[:, 1].max())
+    right = wall[(wall[:, 0] > fluid[:, 0].max()) & height]
     return float(right[:, 0].min()) if len(right) else math.inf
 
 
@@ -65,16 +67,22 @@ def main():
     p.add_argument("-case", default=".", help="case directory (default: .)")
     p.add_argument("-a", type=float, required=True, help="initial column width a [m]")
     p.add_argument("-reference", required=True, help="experiment file, columns T Z, '#' comments")
-    p.add_argument("-referenceLabel", default="Martin & Moyce (1952), a = 2.25 in", help="legend entry")
+    p.add_argument("-referenceLabel", default="Martin & Moyce (1952)", help="legend entry")
     p.add_argument("-plot", help="write a Z(T) plot to this PNG")
     p.add_argument("-wall", type=float, help="x of the far wall (default: inner far-wall particle layer)")
     p.add_argument("-origin", type=float, default=0.0, help="x of the back wall the column stands against (default 0)")
     p.add_argument("-g", type=float, default=9.81, help="gravity magnitude (default 9.81)")
+    p.add_argument("-height", type=float, help="initial column height [m]: warns unless it is 2a, the experiment's n^2 = 2")
     p.add_argument("-reference2", help="a second reference file, columns T Z (e.g. another code's result)")
     p.add_argument("-reference2Tag", default="reference2", help="row-name tag of the second reference")
     p.add_argument("-reference2Label", default="second reference", help="legend entry of the second reference")
     a = p.parse_args()
 
+    if not a.g > 0 or not a.a > 0:
+        raise mp.PostError(f"-g {a.g:g} and -a {a.a:g}: both must be positive (T = t sqrt(2 g / a))")
+    if a.height is not None and abs(a.height / (2 * a.a) - 1) > 0.05:
+        print(f"warning: the column is {a.height:g} m high and {a.a:g} m wide (n^2 = {a.height / a.a:.3g}); "
+              "Martin & Moyce's curves used here are for n^2 = 2, a column twice as high as wide")
     T_ref, Z_ref = read_reference(a.reference)
     second = read_reference(a.reference2) if a.reference2 else None
     times = mp.list_times(a.case)

@@ -294,6 +294,12 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4))
         for code, r in refs.items():
             ax.plot(*r[key], lw=1, label=code)
+        published = bench["published"] if not bench["series"] else {}
+        points = {"centroid": [(3.0, published.get("y_c_3"))], "velocity": [(published.get("t_v_max"), published.get("v_max"))],
+                  "shape": [(published.get("t_circularity_min"), published.get("circularity_min"))]}[key]
+        for tp, vp in points:  # a case compared with published values only: those values as points
+            if tp is not None and vp is not None:
+                ax.plot([tp], [vp], "o", color="tab:blue", label=f"TP2D ({bench['name']}), benchmark value")
         if key == "velocity":
             ax.plot(t, v_mean, color="0.6", lw=0.6, label="mmps, particle mean (instantaneous)")
         ax.plot(t, series[:, col], "k-", lw=1.2, label=label + (", dy_c/dt" if key == "velocity" else ""))
