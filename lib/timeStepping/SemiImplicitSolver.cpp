@@ -493,7 +493,7 @@ void SemiImplicitSolver<D>::computeRestPressure() {
     std::vector<double> dp(static_cast<std::size_t>(n), 0.0), best;
     uStar_.assign(std::size_t(n), Vec<D>::zero());
     double previous = 0, first = 0, firstLevel = 0;
-    int pass = 0, iterations = 0;
+    int pass = 0, iterations = 0, kept = 0;  // kept: the solves whose sum is the field kept
     auto fluidMean = [&] {
         double sum = 0;
         long count = 0;
@@ -516,11 +516,11 @@ void SemiImplicitSolver<D>::computeRestPressure() {
         const double r = std::sqrt(r2 / std::max(1, fluid)) / tau;  // rms residual acceleration
         if (pass == 0) first = r;
         if (pass > 0 && !(r < 0.98 * previous)) {  // no longer falling: keep the best field
-            if (r > previous) ps_.pressure = best;
-            else previous = r;
+            if (r > previous) ps_.pressure = best, kept = pass - 1;
+            else previous = r, kept = pass;
             break;
         }
-        previous = r;
+        previous = r, kept = pass;
         best = ps_.pressure;
         if (pass == maxPasses) break;
         assemblePressureEquation(view(uStar_), tau, 0.0, 0.0, false, false);  // dP: the jump is in P already
@@ -555,8 +555,13 @@ void SemiImplicitSolver<D>::computeRestPressure() {
     char buf[320];
     std::snprintf(buf, sizeof buf, "rest pressure of the compressible phases (restState: equilibrium): %.6g to %.6g Pa; "
                   "%d passes, %d PPE iterations; rms residual acceleration %.3g m/s^2 (%.3g with no pressure)",
-                  lo, hi, pass, iterations, previous, first);
+                  lo, hi, kept, iterations, previous, first);
     log::info(buf);
+    if (kept == 0)  // e.g. a layer of gas over a liquid at density ratio 1000: the first solve raised the gas's residual
+        log::warning("the rest-pressure iteration (compressibility.restState: equilibrium in system/mpsSchemes) did not "
+                     "lower the rms residual acceleration in its first pass, so the rest pressure is uniform, not in "
+                     "equilibrium with gravity and surface tension, as with restState: lattice (set it to make that the "
+                     "case's stated choice)");
 }
 
 template <int D>
