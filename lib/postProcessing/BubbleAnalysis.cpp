@@ -94,7 +94,8 @@ void measureContour2D(vtkPolyData* lines, double h, double& area, double& perime
 // layers of nodes along the last axis are filled independently (in parallel) from the particles within r_s of them.
 template <int D>
 void samplePhaseField(const ParticleSet<D>& ps, const std::vector<int>& fluid, const std::vector<int>& clusterOf,
-                      int cluster, const double* origin, const int* dims, double h, double rs, double* phi) {
+                      int cluster, const double* origin, const int* dims, double h, double rs, const double* clipLo,
+                      const double* clipHi, double* phi) {
     constexpr int A = D - 1;  // layer axis
     const double rs2 = rs * rs, decay = -9.0 / rs2;
     const int reach = int(std::ceil(rs / h)) + 1;  // nodes per side within r_s, a bound
@@ -163,7 +164,17 @@ void samplePhaseField(const ParticleSet<D>& ps, const std::vector<int>& fluid, c
                     }
                 }
             }
-            for (int k = 0; k < layer; ++k) phi[std::size_t(l) * layer + k] = den[k] > 0 ? num[k] / den[k] : 0.0;
+            for (int k = 0; k < layer; ++k) {
+                // Nodes outside the domain (in or past its walls) are not fluid: the contour of a phase that touches
+                // a wall closes there, instead of r_s into the wall where the fluid-only mean is still 1.
+                const int idx[3] = {k % dims[0], D == 3 ? k / dims[0] : l, l};
+                bool inside = true;
+                for (int a = 0; a < D && inside; ++a) {
+                    const double x = origin[a] + idx[a] * h;
+                    inside = x >= clipLo[a] && x <= clipHi[a];
+                }
+                phi[std::size_t(l) * layer + k] = inside && den[k] > 0 ? num[k] / den[k] : 0.0;
+            }
         }
     }
 }
@@ -188,6 +199,20 @@ std::vector<Bubble<D>> findBubbles(const ParticleSet<D>& ps, double l0, const Ve
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < D; ++k)
             gridLo[k] = std::min(gridLo[k], ps.position[i][k]), gridHi[k] = std::max(gridHi[k], ps.position[i][k]);
+
+    // The domain: half a spacing inside the wall particles' centres (the generator's walls); no clip without walls.
+    double clipLo[3] = {-1e300, -1e300, -1e300}, clipHi[3] = {1e300, 1e300, 1e300};
+    Vec<D> wallLo, wallHi;
+    bool walls = false;
+    for (int i = 0; i < n; ++i) {
+        if (ps.kind[i] != wallKind) continue;
+        for (int k = 0; k < D; ++k) {
+            wallLo[k] = walls ? std::min(wallLo[k], ps.position[i][k]) : ps.position[i][k];
+            wallHi[k] = walls ? std::max(wallHi[k], ps.position[i][k]) : ps.position[i][k];
+        }
+        walls = true;
+    }
+    for (int k = 0; k < D && walls; ++k) clipLo[k] = wallLo[k] + 0.5 * l0, clipHi[k] = wallHi[k] - 0.5 * l0;
 
     // Connected sets of dispersed particles (union-find over pairs closer than the link distance).
     CellGrid<D> grid(gridLo, gridHi, std::max(link, rs));
@@ -239,7 +264,7 @@ std::vector<Bubble<D>> findBubbles(const ParticleSet<D>& ps, double l0, const Ve
         vtkNew<vtkDoubleArray> phi;
         phi->SetName("phi");
         phi->SetNumberOfTuples(vtkIdType(dims[0]) * dims[1] * dims[2]);
-        samplePhaseField<D>(ps, fluid, clusterOf, int(c), origin, dims, h, rs, phi->GetPointer(0));
+        samplePhaseField<D>(ps, fluid, clusterOf, int(c), origin, dims, h, rs, clipLo, clipHi, phi->GetPointer(0));
         image->GetPointData()->SetScalars(phi);
         vtkNew<vtkContourFilter> contour;
         contour->SetInputData(image);

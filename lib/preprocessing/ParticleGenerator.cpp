@@ -124,6 +124,32 @@ ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& bo
     return ps;
 }
 
+double regionVolume(const Region& r, int dimension) {
+    if (r.type == "box") {
+        double v = 1;
+        for (int k = 0; k < dimension; ++k) v *= r.max[k] - r.min[k];
+        return v;
+    }
+    if (r.type == "circle") return M_PI * r.radius * r.radius;
+    if (r.type == "sphere") return 4.0 / 3.0 * M_PI * r.radius * r.radius * r.radius;
+    if (r.type == "ellipse") return M_PI * r.semiAxes[0] * r.semiAxes[1];
+    if (r.type == "ellipsoid") return 4.0 / 3.0 * M_PI * r.semiAxes[0] * r.semiAxes[1] * r.semiAxes[2];
+    if (r.type == "cylinder") {
+        double len2 = 0;
+        for (double a : r.axis) len2 += a * a;
+        return M_PI * r.radius * r.radius * std::sqrt(len2);
+    }
+    if (r.type == "polygon") {  // the shoelace formula
+        double area2 = 0;
+        for (std::size_t v = 0; v < r.vertices.size(); ++v) {
+            const auto &a = r.vertices[v], &b = r.vertices[(v + 1) % r.vertices.size()];
+            area2 += a[0] * b[1] - b[0] * a[1];
+        }
+        return 0.5 * std::abs(area2);
+    }
+    return 0;
+}
+
 GenerationStamp generationStamp(const GenerateSettings& g, const LatticeBox& box, const PhysicalProperties& phys) {
     GenerationStamp st;
     st.spacing = g.spacing;

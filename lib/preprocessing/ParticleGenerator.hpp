@@ -23,6 +23,9 @@ LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s);
 template <int D>
 ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& box);
 
+// The region's own area (2D) or volume (3D), within its shape's bounds (regions lie inside the domain).
+double regionVolume(const Region& r, int dimension);
+
 // What particles generated from these dictionaries record of them (ParticleSet::generated).
 GenerationStamp generationStamp(const GenerateSettings& g, const LatticeBox& box, const PhysicalProperties& phys);
 

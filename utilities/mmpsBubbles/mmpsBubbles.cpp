@@ -40,9 +40,9 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
         writeInterfaces<D>((pp / "bubbles" / name / "interface.vtp").string(), bubbles);
         if (bubbles.empty()) std::printf("  t = %-10s no bubble\n", name.c_str());
         else
-            std::printf("  t = %-10s %zu bubble%s; bubble %d: volume %.6g, centroid height %.6g, circularity %.4f\n",
+            std::printf("  t = %-10s %zu bubble%s; bubble %d: volume %.6g, centroid height %.6g, %s %.4f\n",
                         name.c_str(), bubbles.size(), bubbles.size() > 1 ? "s" : "", bubbles[0].label, bubbles[0].volume,
-                        dot(bubbles[0].centroid, up), bubbles[0].circularity);
+                        dot(bubbles[0].centroid, up), D == 2 ? "circularity" : "sphericity", bubbles[0].circularity);
     }
     const std::string csvName = writePostProcessingCsv(caseDir, "bubbles", bubblesCsvHeader(), rows.str());
     std::printf("  wrote %s (%zu times) and postProcessing/bubbles/<time>/interface.vtp\n", csvName.c_str(), times.size());

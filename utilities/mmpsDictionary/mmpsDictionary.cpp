@@ -135,9 +135,22 @@ int main(int argc, char** argv) {
             const YAML::Node target = chain.back();
             const std::size_t pos = std::size_t(target.Mark().pos);
             const std::size_t end = pos < text.size() ? valueEnd(text, pos) : std::string::npos;
-            if (!target.IsScalar() && !(target.IsSequence() && text[pos] == '['))
+            if (!target.IsScalar() && !(target.IsSequence() && text[pos] == '[')) {
+                // name the entries it holds, which can be set one by one
+                std::string inner;
+                if (target.IsMap()) {
+                    int shown = 0;
+                    for (const auto& kv : target) {
+                        if (shown++ == 3) { inner += ", ..."; break; }
+                        inner += (shown > 1 ? ", " : "") + entry + "/" + kv.first.as<std::string>();
+                    }
+                } else if (target.IsSequence() && target.size() > 0) {
+                    inner = entry + "/0 ... " + entry + "/" + std::to_string(target.size() - 1);
+                }
                 throw InputError(file, entry, target.Mark().line + 1,
-                                 "only single values and [a, b] lists can be set; edit nested blocks in the file");
+                                 "only single values and [a, b] lists can be set; set the entries inside one by one" +
+                                     (inner.empty() ? std::string() : " (" + inner + ")") + ", or edit the block in the file");
+            }
             if (end == std::string::npos) throw InputError(file, entry, target.Mark().line + 1, "cannot locate the value in the file");
             text = text.substr(0, pos) + value + text.substr(end);
         } else {

@@ -48,7 +48,9 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
         if (ps.kind[i] == fluidKind) ++perPhase[ps.phase[i]];
     if (ps.count(fluidKind) == 0)
         throw InputError("system/generateDict", "regions", 0, "no fluid particles: the regions hold no lattice site (spacing too coarse, or all regions empty)");
-    // A region that is not empty but holds no particle was not resolved by the spacing.
+    // A region that is not empty but holds no particle was not resolved by the spacing; one whose lattice sites
+    // carry a volume more than 10 % off its own is resolved poorly (a bubble of a few spacings), and said so.
+    int poor = 0;
     for (const Region& r : g.regions) {
         if (r.empty) continue;
         GenerateSettings single = g;
@@ -57,7 +59,13 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
         if (only.count(fluidKind) == 0)
             throw InputError("system/generateDict", r.where, r.line, "the region holds no lattice site: spacing " +
                                  std::to_string(g.spacing) + " is too coarse to resolve it");
+        const double exact = regionVolume(r, D), sites = double(only.count(fluidKind)) * std::pow(g.spacing, D);
+        if (exact > 0 && std::abs(sites / exact - 1) > 0.1 && ++poor <= 5)
+            std::printf("--> warning: system/generateDict %s (line %d): its %zu lattice sites carry %s of %.4g against "
+                        "its %.4g (%+.0f %%): spacing %g resolves it poorly\n", r.where.c_str(), r.line,
+                        only.count(fluidKind), D == 2 ? "an area" : "a volume", sites, exact, 100 * (sites / exact - 1), g.spacing);
     }
+    if (poor > 5) std::printf("--> warning: %d more regions resolved as poorly\n", poor - 5);
     std::printf("  dimension %dD, spacing %g, %d wall layers (1 wall + %d dummy)\n", D, g.spacing, box.wallLayers,
                 box.wallLayers - 1);
     std::printf("  particles %zu: fluid %zu, wall %zu, dummy %zu\n", ps.size(), ps.count(fluidKind), ps.count(wallKind),
