@@ -8,3 +8,7 @@ target_include_directories(mmpsUnitTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uni
 catch_discover_tests(mmpsUnitTests PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION "No test cases matched|No tests ran")
 
 add_subdirectory(validation)
+
+# The Python post-processing helpers on made-up inputs with known answers (benchmark recognition, peaks, walls).
+add_test(NAME postProcessingPython COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/testPostProcessing.py)
+set_tests_properties(postProcessingPython PROPERTIES LABELS unit TIMEOUT 120 ENVIRONMENT "MMPS_BUILD=${CMAKE_BINARY_DIR}")

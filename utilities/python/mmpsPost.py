@@ -48,8 +48,13 @@ def _fmt(x):
 
 # ------------------------------------------------------------------------------------------------------ dictionaries
 def _mmps_dictionary():
-    """The mmpsDictionary application: on PATH (etc/bashrc), else in this source tree's build/bin."""
+    """The mmpsDictionary application: in $MMPS_BUILD/bin (etc/bashrc sets it), on PATH, or in this source tree's
+    build/bin."""
     import shutil
+    if os.environ.get("MMPS_BUILD"):
+        built = os.path.join(os.environ["MMPS_BUILD"], "bin", "mmpsDictionary")
+        if os.path.isfile(built):
+            return built
     found = shutil.which("mmpsDictionary")
     if found:
         return found

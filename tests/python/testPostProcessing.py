@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""Unit tests of the Python post-processing helpers (utilities/python), on small made-up inputs with known answers:
+the benchmark a rising-bubble case is recognised as, the rise velocity's peak, the dam break's far wall.
+Run by ctest (label unit) with MMPS_BUILD set, for the mmpsDictionary application that reads the dictionaries."""
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "utilities", "python"))
+import damBreakSurge  # noqa: E402
+import mmpsPost as mp  # noqa: E402
+import risingBubble  # noqa: E402
+
+
+def case_with_properties(root, text):
+    os.makedirs(os.path.join(root, "constant"), exist_ok=True)
+    with open(os.path.join(root, "constant", "physicalProperties"), "w") as f:
+        f.write(text)
+    return root
+
+
+HYSING = """gravity: [0, -0.98]
+phases:
+  liquid: {{rho: 1000, mu: 10}}
+  gas: {{rho: {rho}, mu: {mu}}}
+surfaceTension:
+  - {{between: [liquid, gas], sigma: {sigma}}}
+"""
+
+
+class Identify(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.area = np.pi * 0.25 ** 2  # d = 0.5
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def identify(self, name, rho, mu, sigma, dim=2, area=None):
+        case = case_with_properties(os.path.join(self.tmp.name, name), HYSING.format(rho=rho, mu=mu, sigma=sigma))
+        return risingBubble.identify(case, dim, self.area if area is None else area)[0]
+
+    def test_case_two(self):
+        self.assertEqual(self.identify("c2", 1, 0.1, 1.96), 2)
+
+    def test_case_one(self):
+        self.assertEqual(self.identify("c1", 100, 1, 24.5), 1)
+
+    def test_other_properties_are_no_benchmark(self):
+        self.assertIsNone(self.identify("sigma", 1, 0.1, 3.0))      # Eo 82 instead of 125
+        self.assertIsNone(self.identify("ratio", 10, 0.1, 1.96))    # density ratio 100
+        self.assertIsNone(self.identify("size", 1, 0.1, 1.96, area=np.pi * 0.2 ** 2))  # d = 0.4: Re, Eo change
+
+    def test_three_dimensions(self):
+        volume = 4 / 3 * np.pi * 0.25 ** 3
+        self.assertEqual(self.identify("c2_3d", 1, 0.1, 1.96, dim=3, area=volume), 2)
+
+    def test_heights_along_minus_g(self):
+        case = case_with_properties(os.path.join(self.tmp.name, "z"), HYSING.format(rho=1, mu=0.1, sigma=1.96)
+                                    .replace("[0, -0.98]", "[0, 0, -0.98]"))
+        g = mp.physical_properties(case)["gravity"]
+        self.assertTrue(np.allclose(-g / np.linalg.norm(g), [0, 0, 1]))
+
+
+class Peak(unittest.TestCase):
+    t = np.linspace(0, 3, 301)
+
+    def test_interior_peak_refined(self):
+        v = 0.25 - (self.t - 0.7333) ** 2
+        vmax, tmax = risingBubble.peak(self.t, v, 0.0, 1.4)
+        self.assertAlmostEqual(tmax, 0.7333, places=6)
+        self.assertAlmostEqual(vmax, 0.25, places=9)
+
+    def test_no_peak_where_the_curve_falls_through_the_window(self):
+        v = 0.3 - 0.05 * self.t  # largest at the window's first sample
+        self.assertEqual(risingBubble.peak(self.t, v, 1.4, 3.0), (None, None))
+
+    def test_no_peak_where_the_curve_still_rises(self):
+        self.assertEqual(risingBubble.peak(self.t, self.t, 0.0, 1.4), (None, None))
+
+
+class FarWall(unittest.TestCase):
+    def test_far_wall_not_the_lid(self):
+        # a column 0 < x < 1, 0 < y < 2 in a 4 x 3 box: walls at x = -0.5 and 4.5, floor y = -0.5, lid y = 3.5
+        xs, ys = np.meshgrid(np.arange(0.5, 1, 1.0), np.arange(0.5, 2, 1.0))
+        fluid = np.column_stack([xs.ravel(), ys.ravel(), np.zeros(xs.size)])
+        walls = [(x, -0.5) for x in np.arange(-0.5, 5, 1.0)] + [(x, 3.5) for x in np.arange(-0.5, 5, 1.0)] + \
+                [(-0.5, y) for y in np.arange(0.5, 3.5, 1.0)] + [(4.5, y) for y in np.arange(0.5, 3.5, 1.0)]
+        walls = np.column_stack([np.array(walls), np.zeros(len(walls))])
+        data = {"points": np.vstack([fluid, walls]),
+                "kind": np.array([mp.KIND_FLUID] * len(fluid) + [mp.KIND_WALL] * len(walls))}
+        self.assertEqual(damBreakSurge.far_wall(data), 4.5)
+
+
+if __name__ == "__main__":
+    unittest.main()
