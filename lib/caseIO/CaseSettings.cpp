@@ -105,7 +105,8 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
 SchemeSettings readSchemes(const std::string& caseDir) {
     const DictEntry d = readDictionary(caseDir, "system/mpsSchemes");
     d.allowKeys({"reGradient", "reLaplacian", "gamma", "densityRelaxationTime", "freeSurface", "pressureGradient",
-                 "collision", "densitySmoothing", "surfaceTension", "compressibility", "viscosity", "particleShifting", "sourceKernel"});
+                 "collision", "densitySmoothing", "surfaceTension", "compressibility", "viscosity", "particleShifting", "sourceKernel",
+                 "wallDensity"});
     SchemeSettings s;
     s.reGradient = positiveOr(d, "reGradient", s.reGradient);
     s.reLaplacian = positiveOr(d, "reLaplacian", s.reLaplacian);
@@ -125,6 +126,7 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     }
 
     s.sourceKernel = d.getChoice("sourceKernel", s.sourceKernel, {"eq9", "wendland"});
+    s.wallDensity = d.getChoice("wallDensity", s.wallDensity, {"local", "densest"});
 
     const DictEntry fsRoot = d.optionalMap("freeSurface");
     fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});

@@ -69,6 +69,9 @@ struct SchemeSettings {
     // wendland (a smooth kernel of the same radius, whose number density particle disorder does not bias;
     // not in the paper, Kernel.hpp).
     std::string sourceKernel = "eq9";
+    // The density of the wall particles in the interparticle densities of Eqs. (12)-(13), where the paper is silent:
+    // "local", the mean of the fluid beside them (DensitySmoothing.hpp wallDensity), or "densest", the densest phase's.
+    std::string wallDensity = "local";
     // The gamma of Eq. (10) in a step of length dt.
     double gammaAt(double dt) const { return mixedSourceGamma(gamma, densityRelaxationTime, dt); }
     // Free-surface detection, documented in freeSurface.hpp

@@ -49,6 +49,7 @@ std::string ActiveModels::describe() const {
     };
     add(gravity, "gravity");
     add(densitySmoothing, "density smoothing (Eq. 3)");
+    add(localWallDensity, "wall particles at the density of the fluid beside them (wallDensity: local, where the paper is silent)");
     add(surfaceTension && !laplaceJump, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
     add(laplaceJump, "surface tension (the Laplace jump of the CCSF curvature, Eqs. 16-19, carried by Eqs. 12-13: "
                      "surfaceTension.model pressureJump, not the paper's Eq. 14)");
@@ -157,6 +158,15 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                          "leave part of the box empty (an empty region in system/generateDict) or mark a phase "
                          "compressible: true (Eq. 11)");
     models_.densitySmoothing = phasesPresent > 1 && s_.schemes.densitySmoothing;
+    {
+        double rhoMin = 0, rhoMax = 0;
+        for (std::size_t k = 0; k < phasePresent.size(); ++k)
+            if (phasePresent[k]) {
+                const double r = s_.physics.phases[k].rho;
+                rhoMin = rhoMax > 0 ? std::min(rhoMin, r) : r, rhoMax = std::max(rhoMax, r);
+            }
+        models_.localWallDensity = s_.schemes.wallDensity == "local" && rhoMax > rhoMin;
+    }
 
     // Surface tension: only between phases that are both present, with sigma > 0.
     const int phases = int(s_.physics.phases.size());
@@ -244,6 +254,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.viscousStressTranspose = models_.viscousStressTranspose;
     d.viscosityMean = models_.viscosityMean;
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
+    d.localWallDensity = models_.localWallDensity;
     d.laplaceJump = models_.laplaceJump;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
     d.pressureGradient = models_.pressureGradient, d.collision = models_.collision;
@@ -300,17 +311,19 @@ void SemiImplicitSolver<D>::updateMaterial() {
     rho_ = phaseRho_;
 }
 
-// Eq. (3) on the positions of the step's start; walls keep the density of the densest phase.
+// The densities of Eqs. (12)-(13) on the positions of the step's start: Eq. (3) for the fluid (densitySmoothing),
+// the fluid beside them for the walls (wallDensity: local), each where its model runs.
 template <int D>
-void SemiImplicitSolver<D>::smoothDensity() {
+void SemiImplicitSolver<D>::updateDensity() {
     const int n = int(ps_.size());
     smoothedRho_.resize(n);  // kept between steps: no allocation per step
     double* smoothed = smoothedRho_.data();
     const ParticleView<D> v = view(ps_.velocity);
     const double re = c_.reG, selfWeight = s_.schemes.densitySelfWeight * c_.n0G;
     const double* phaseRho = phaseRho_.data();
+    const bool smoothFluid = models_.densitySmoothing, localWalls = models_.localWallDensity;
     cpu::forEachParticle(n, [&](int i) {
-        smoothed[i] = v.kind[i] == fluidKind ? smoothedDensity(i, v, phaseRho, re, selfWeight) : phaseRho[i];
+        smoothed[i] = particleDensity(i, v, phaseRho, re, selfWeight, smoothFluid, localWalls);
     });
     rho_.swap(smoothedRho_);
 }
@@ -463,7 +476,7 @@ template <int D>
 void SemiImplicitSolver<D>::computeRestPressure() {
     const int n = int(ps_.size());
     buildGrid("at the start");
-    if (models_.densitySmoothing) smoothDensity();
+    if (models_.densitySmoothing || models_.localWallDensity) updateDensity();
     double extent = 0, cmin = 0;
     for (int k = 0; k < D; ++k) extent = std::max(extent, box_.upper[k] - box_.lower[k]);
     for (double cs : soundSpeed_)
@@ -646,9 +659,9 @@ void SemiImplicitSolver<D>::advance(double dt) {
     }
     uStar_.resize(n), uNew_.resize(n);
     if (implicitViscosity_) explicitAcceleration_.resize(n);
-    if (models_.densitySmoothing) {
+    if (models_.densitySmoothing || models_.localWallDensity) {
         ScopedTimer t(timers_.forces);
-        smoothDensity();
+        updateDensity();
     }
 
     // Prediction, the explicit part of the momentum equation (Eq. 2; Eq. 1's continuity is the PPE's):

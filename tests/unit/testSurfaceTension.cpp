@@ -148,6 +148,48 @@ TEST_CASE("density smoothing Eq. (3) keeps bulk densities and blends only at the
     }
 }
 
+TEST_CASE("wall density (wallDensity: local): the fluid's beside the wall, exactly where it is one phase", "[unit][surfaceTension]") {
+    // A column of wall particles at x = 0 beside liquid (rho 1000) below y = 9.5 l0 and gas (rho 1) above; the top
+    // rows of the column have no fluid within reach, as a dry wall above a free surface.
+    const int m = 20;
+    mmps::test::Lattice<2> lat(m, l0, 2.1 * l0, 0.0);
+    std::vector<double> phaseRho(lat.x.size());
+    for (std::size_t i = 0; i < lat.x.size(); ++i) {
+        const double x = lat.x[i][0], y = lat.x[i][1];
+        if (x < 0.5 * l0) lat.kind[i] = wallKind;  // the column a = 0
+        else if (y > 15.5 * l0) lat.kind[i] = dummyKind;  // above y = 15.5 l0: no fluid, only a dummy block
+        lat.phase[i] = lat.kind[i] == fluidKind ? (y < 9.5 * l0 ? 0 : 1) : -1;
+        phaseRho[i] = lat.kind[i] == fluidKind ? (lat.phase[i] == 0 ? 1000.0 : 1.0) : 1000.0;  // walls: the densest
+    }
+    lat.refresh();
+    const double n0 = latticeConstants(2, l0, 2.1 * l0).n0;
+    int liquidOnly = 0, gasOnly = 0, mixed = 0, dry = 0;
+    for (int i = 0; i < lat.view.n; ++i) {
+        if (lat.kind[i] != wallKind) continue;
+        const double y = lat.x[i][1], rho = wallDensity(i, lat.view, phaseRho.data(), 2.1 * l0);
+        CHECK(particleDensity(i, lat.view, phaseRho.data(), 2.1 * l0, n0, true, true) == rho);
+        CHECK(particleDensity(i, lat.view, phaseRho.data(), 2.1 * l0, n0, true, false) == 1000.0);  // wallDensity: densest
+        if (y < 7 * l0) {  // exact: bit for bit the old walls
+            CHECK(rho == 1000.0);
+            ++liquidOnly;
+        } else if (y > 12 * l0 && y < 13.5 * l0) {
+            CHECK(rho == 1.0);
+            ++gasOnly;
+        } else if (y > 17.5 * l0) {  // no fluid within reach: the densest phase's
+            CHECK(rho == 1000.0);
+            ++dry;
+        } else if (y > 8 * l0 && y < 11 * l0) {
+            CHECK(rho > 1.0);
+            CHECK(rho < 1000.0);
+            ++mixed;
+        }
+    }
+    CHECK(liquidOnly > 0);
+    CHECK(gasOnly > 0);
+    CHECK(mixed > 0);
+    CHECK(dry > 0);
+}
+
 // surfaceTension.model: pressureJump (LaplaceJump, PressureGradient.hpp). A drop at rest whose pressure carries the
 // Laplace jump sigma kappa, kappa uniform, feels no force from Eq. (12) at any density ratio, and that pressure
 // solves the jump's PPE rows (Eq. 13 with the jump moved to the source); the CSF-balancing pressure jump alone, seen

@@ -13,7 +13,7 @@ MPS pressure is noisy and a still tank is where that noise, spurious currents an
  - max_displacement_over_l0: the largest distance of a fluid particle (matched by id) from its t0 position, over l0;
  - particles_left_tank: 1 if a fluid particle ever left the bounding box of the wall and dummy particles;
  - pressure_profile_rms_rel: rms(p - rho g (y_top - y)) / (rho g H) over the fluid at the last time, y_top being
-   the highest fluid y at t0.
+   the highest fluid y at t0. Heights are along gravity's axis (constant/physicalProperties), y or z or x.
 Rows go to postProcessing/validation.csv with the solver's wall time; the last profile to
 postProcessing/pressureProfile.csv (y,p,p_theory); the motion at every written time to postProcessing/tankMotion.csv
 (t, largest and rms fluid speed over sqrt(gH), kinetic energy per unit mass, change of the fluid's mean height), and
@@ -45,6 +45,13 @@ def main():
 
     times = mp.list_times(a.case)
     t0, t_end = times[0][0], times[-1][0]
+    # The vertical axis: that of gravity (constant/physicalProperties), whichever it is.
+    gravity = mp.physical_properties(a.case)["gravity"]
+    if not np.linalg.norm(gravity) > 0:
+        raise mp.PostError(f"{a.case}/constant/physicalProperties: gravity is zero; a tank at rest needs it")
+    v = int(np.argmax(np.abs(gravity)))
+    if np.abs(gravity[v]) < 0.999 * np.linalg.norm(gravity):
+        print(f"warning: gravity {gravity.tolist()} is not along an axis; heights are taken along {'xyz'[v]}")
     t_window = t0 + (1 - a.window) * (t_end - t0)
 
     def averaged(t):  # inside the last `window` of the run
@@ -62,19 +69,19 @@ def main():
         if last is None:  # geometry from the first time
             dim = mp.dimension(x)
             l0 = mp.estimate_spacing(x[fl])
-            horiz = [0] if dim == 2 else [0, 2]
+            horiz = [k for k in range(dim) if k != v]
             lo, hi = x[fl].min(axis=0), x[fl].max(axis=0)
-            y_top = hi[1]
+            y_top = hi[v]
             solid = x[d["kind"] != mp.KIND_FLUID]
             order0 = np.argsort(ids[fl])
             ids0, pos0 = ids[fl][order0], x[fl][order0]
-            y_mean0 = float(x[fl, 1].mean())
-            print(f"{dim}D, l0 = {l0:.6g}, fluid top y = {y_top:.6g}, averaging t >= {t_window:.6g}")
+            y_mean0 = float(x[fl, v].mean())
+            print(f"{dim}D, l0 = {l0:.6g}, fluid top {'xyz'[v]} = {y_top:.6g}, averaging t >= {t_window:.6g}")
         # bottom wall layer under the middle half of the fluid
         wall = d["kind"] == mp.KIND_WALL
         if not wall.any():
             raise mp.PostError(f"{src}: no wall particles (kind 1)")
-        sel = wall & (x[:, 1] <= x[wall, 1].min() + 1e-6)
+        sel = wall & (x[:, v] <= x[wall, v].min() + 1e-6)
         for k in horiz:
             q = (hi[k] - lo[k]) / 4
             sel &= (x[:, k] >= lo[k] + q) & (x[:, k] <= hi[k] - q)
@@ -89,7 +96,7 @@ def main():
             speed = np.linalg.norm(d["velocity"][fl], axis=1)
             max_speed = float(np.max([max_speed, speed.max()]))
             mean_square = float(np.mean(speed ** 2))
-            motion.append((t, speed.max(), math.sqrt(mean_square), 0.5 * mean_square, float(xf[:, 1].mean()) - y_mean0))
+            motion.append((t, speed.max(), math.sqrt(mean_square), 0.5 * mean_square, float(xf[:, v].mean()) - y_mean0))
             k = np.minimum(np.searchsorted(ids0, idf), len(ids0) - 1)
             if np.any(ids0[k] != idf):
                 raise mp.PostError(f"{src}: fluid particle ids not present at the first time")
@@ -98,7 +105,7 @@ def main():
         last = d
 
     fl = last["kind"] == mp.KIND_FLUID
-    y, pr = last["points"][fl, 1], last["pressure"][fl]
+    y, pr = last["points"][fl, v], last["pressure"][fl]
     p_theory = a.rho * a.g * (y_top - y)
     order = np.argsort(y)
     mp.write_csv(os.path.join(a.case, "postProcessing", "pressureProfile.csv"), ("y", "p", "p_theory"),
@@ -131,8 +138,8 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4.5))
         ax.plot(y, pr, ".", ms=3, alpha=0.6, label="mmps fluid particles")
         yl = np.array([y.min(), y_top])
-        ax.plot(yl, a.rho * a.g * (y_top - yl), "k-", label=r"$\rho g (y_{top} - y)$")
-        ax.set_xlabel("y [m]")
+        ax.plot(yl, a.rho * a.g * (y_top - yl), "k-", label=rf"$\rho g ({'xyz'[v]}_{{top}} - {'xyz'[v]})$")
+        ax.set_xlabel(f"{'xyz'[v]} [m]")
         ax.set_ylabel("p [Pa]")
         ax.set_title(f"Hydrostatic pressure, t = {t_end:g} s")
         ax.grid(alpha=0.3)

@@ -479,13 +479,14 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
 
     t0 = Clock::now();
     const MpsConstants c = s.c;
-    if (s.densitySmoothing) {  // Eq. (3)
+    if (s.densitySmoothing || s.localWallDensity) {  // Eq. (3) and the walls' density, as the CPU's updateDensity
         const ParticleView<D> v = m.view(m.velocity.data());
         const double* pr = m.phaseRho.data();
         double* sm = m.smoothedRho.data();
         const double re = c.reG, selfWeight = s.densitySelfWeight * c.n0G;
+        const bool smoothFluid = s.densitySmoothing, localWalls = s.localWallDensity;
         forEachParticle(n, [=] __device__(int i) {
-            sm[i] = v.kind[i] == fluidKind ? smoothedDensity(i, v, pr, re, selfWeight) : pr[i];
+            sm[i] = particleDensity(i, v, pr, re, selfWeight, smoothFluid, localWalls);
         });
         m.rho.swap(m.smoothedRho);
     }

@@ -30,6 +30,7 @@ struct DeviceStepSetup {
     BoxWalls<D> walls;
     Vec<D> gravity;
     bool viscosity = false, implicitViscosity = false, densitySmoothing = false, surfaceTension = false;
+    bool localWallDensity = false;  // mpsSchemes wallDensity: local (DensitySmoothing.hpp wallDensity)
     bool pressurePredictor = false;  // viscosity.pressurePredictor with the implicit scheme
     bool viscousStressTranspose = false;  // viscosity.stress: full (models/ViscousStress.hpp)
     ViscosityMean viscosityMean = ViscosityMean::harmonic;  // viscosity.interfaceMean (models/Viscosity.hpp)
