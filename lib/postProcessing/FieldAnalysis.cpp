@@ -3,6 +3,7 @@
 #include "neighbours/CellGrid.hpp"
 #include "operators/Kernel.hpp"
 #include "postProcessing/FunctionObjects.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,10 +42,11 @@ struct Layer {
 template <int D>
 std::vector<Layer> separatedLayers(const ParticleSet<D>& ps, const PhysicalProperties& phys, const GenerateSettings& g,
                                    const Vec<D>& up, double& reference, double& section) {
+    const GenerateSettings filled = filledDomain(g);  // the domain the lattice fills, extents in whole spacings
     double volume = 1, extent = 0;
     reference = 0;
     for (int k = 0; k < D; ++k) {
-        const double lo = g.domainMin[k], hi = g.domainMax[k];
+        const double lo = g.domainMin[k], hi = filled.domainMax[k];
         volume *= hi - lo;
         extent += std::abs(up[k]) * (hi - lo);
         reference += up[k] > 0 ? up[k] * lo : up[k] * hi;  // the lowest corner along up
@@ -226,7 +228,8 @@ DensityProfile densityProfile(const ParticleSet<D>& ps, const PhysicalProperties
     double reference = 0, section = 0;
     const std::vector<Layer> layers = separatedLayers(ps, phys, g, up, reference, section);
     double extent = 0;
-    for (int k = 0; k < D; ++k) extent += std::abs(up[k]) * (g.domainMax[k] - g.domainMin[k]);
+    const GenerateSettings filled = filledDomain(g);
+    for (int k = 0; k < D; ++k) extent += std::abs(up[k]) * (filled.domainMax[k] - filled.domainMin[k]);
     const int bins = std::max(1, int(std::ceil(extent / bin - 1e-9)));
     std::vector<double> sum(bins, 0.0);
     p.particles.assign(bins, 0);

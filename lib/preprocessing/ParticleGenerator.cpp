@@ -10,13 +10,24 @@
 
 namespace mmps {
 
+namespace {
+int cellsAlong(const GenerateSettings& g, int k) {
+    return std::max(1, int(std::lround((g.domainMax[k] - g.domainMin[k]) / g.spacing)));
+}
+} // namespace
+
+GenerateSettings filledDomain(const GenerateSettings& g) {
+    GenerateSettings f = g;
+    for (int k = 0; k < g.dimension; ++k) f.domainMax[k] = g.domainMin[k] + cellsAlong(g, k) * g.spacing;
+    return f;
+}
+
 LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s) {
     LatticeBox b;
     b.dimension = g.dimension;
     b.spacing = g.spacing;
     for (int k = 0; k < g.dimension; ++k) {
-        const double L = g.domainMax[k] - g.domainMin[k];
-        b.cells[k] = std::max(1, int(std::lround(L / g.spacing)));
+        b.cells[k] = cellsAlong(g, k);
         b.lower[k] = g.domainMin[k];
         b.upper[k] = g.domainMin[k] + b.cells[k] * g.spacing;
     }

@@ -20,6 +20,10 @@ struct LatticeBox {
 // particle has the full number-density support of radius reGradient.
 LatticeBox latticeBox(const GenerateSettings& g, const SchemeSettings& s);
 
+// The settings with domain.max where the lattice ends: each extent rounded to whole spacings from domain.min, as
+// mmpsGenerate fills it (and warns). What the post-processing's layered states and bins must span.
+GenerateSettings filledDomain(const GenerateSettings& g);
+
 template <int D>
 ParticleSet<D> generateParticles(const GenerateSettings& g, const LatticeBox& box);
 
