@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     return runApplication("mmpsSolver", [&] {
         Arguments args(argc, argv, {"-case"}, {"-checkDictionaries"}, "[-case DIR] [-checkDictionaries]");
         const std::string caseDir = args.caseDir();
-        printHeader("mmpsSolver", caseDir);
+        printHeader("mmpsSolver", caseDir, false);  // its threads: controlDict's, on the backend line
         // Read and check every dictionary (defaults go to the log) before anything is written.
         CaseSettings s = readCase(caseDir);
         // -checkDictionaries: only that (Allrun's cleanCase runs it before it removes any result).

@@ -76,13 +76,14 @@ std::vector<double> Arguments::numbers(const std::string& flag) const {
     return out;
 }
 
-void printHeader(const std::string& app, const std::string& caseDir) {
+void printHeader(const std::string& app, const std::string& caseDir, bool showThreads) {
     int threads = 1;
 #ifdef _OPENMP
     threads = omp_get_max_threads();
 #endif
-    std::printf("%s  (mmps %s, git %s)\n  case     %s\n  threads  %d\n", app.c_str(), version, gitRevision,
-                std::filesystem::absolute(caseDir).lexically_normal().string().c_str(), threads);
+    std::printf("%s  (mmps %s, git %s)\n  case     %s\n", app.c_str(), version, gitRevision,
+                std::filesystem::absolute(caseDir).lexically_normal().string().c_str());
+    if (showThreads) std::printf("  threads  %d\n", threads);
     std::fflush(stdout);
 }
 

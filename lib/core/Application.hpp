@@ -27,7 +27,8 @@ private:
 };
 
 // Prints the header (app, version, git revision, case, threads).
-void printHeader(const std::string& app, const std::string& caseDir);
+// showThreads false: the app sets its own thread count later and reports it (mmpsSolver: controlDict threads).
+void printHeader(const std::string& app, const std::string& caseDir, bool showThreads = true);
 
 // Runs body; InputError and SolverError end with "app: error: <message>" and exit code 1.
 int runApplication(const std::string& app, const std::function<int()>& body);

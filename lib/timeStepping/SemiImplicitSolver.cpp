@@ -1183,7 +1183,10 @@ void SemiImplicitSolver<D>::run() {
             log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) +
                       ", the last with the largest speed within its physical bound), the failing state " + failed +
                       "/; restart from the good one with " +
-                      (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodTime_) : std::string("startFrom: latestTime")) +
+                      (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodTime_) +
+                                     " (not latestTime: the time directories written after it, to " + timeName(lastWritten) +
+                                     "/, are already past the bound; that restart moves them aside)"
+                               : std::string("startFrom: latestTime")) +
                       " after the change suggested below");
         } catch (...) {
         }

@@ -12,9 +12,9 @@ risingBubble_{centroid,velocity,circularity}.png (3D: risingBubble_sphericity.pn
 risingBubble_snapshots.png (3D: the particles in the section z = mid-depth) and, in 2D, risingBubble_shape.png
 (the bubble at the last time over the reference outlines at t = 3).
 
-The benchmark is identified from the case's dictionaries: its density and viscosity ratios, Re = rho_1 sqrt(g d) d /
-mu_1 and Eo = rho_1 g d^2 / sigma (d the bubble's diameter at the start) within 3 % of Hysing's case 1 (10, 10, 35,
-10) or case 2 (1000, 100, 35, 125). Case 2 is compared with the reference series (-reference); case 1 with TP2D's
+The benchmark is identified from the case's dictionaries: its density and viscosity ratios within 3 %, and Re =
+rho_1 sqrt(g d) d / mu_1 and Eo = rho_1 g d^2 / sigma within 10 % (d the bubble's diameter from its particles at the
+start, N l0^D), of Hysing's case 1 (10, 10, 35, 10) or case 2 (1000, 100, 35, 125). Case 2 is compared with the reference series (-reference); case 1 with TP2D's
 published benchmark values (y_c(3), v_max and its time, the least circularity and its time; no series ship with
 mmps); any other case is measured and written without reference values, with a warning. Heights and rise
 velocities are taken along -g, whichever axis it is.
@@ -109,7 +109,9 @@ def identify(case, dim, area0):
               rho1 * g * d * d / sigma if sigma > 0 else np.inf)
     text = "density ratio {:.4g}, viscosity ratio {:.4g}, Re {:.4g}, Eo {:.4g}".format(*groups)
     for number, want in CASE_GROUPS.items():
-        if all(abs(have / ref - 1) <= 0.03 for have, ref in zip(groups, want)):
+        # the ratios within 3 %; Re and Eo within 10 %, as they carry the lattice's error in d (N l0^D of a coarse
+        # sphere: -14 % in volume at d/l0 = 5, -10 % in Eo)
+        if all(abs(have / ref - 1) <= tol for have, ref, tol in zip(groups, want, (0.03, 0.03, 0.1, 0.1))):
             return number, text
     return None, text
 
@@ -261,7 +263,11 @@ def main():
         raise mp.PostError(f"{a.case}/postProcessing/bubbles.csv: {len(series)} sampled time(s); the rise velocity needs "
                            "at least 3 (the bubbles function object of system/controlDict samples in-run)")
     t, vol, shape, yc, v_mean, count = series.T
-    case_number, groups = identify(a.case, dim, vol[0])
+    # The bubble's size for the groups from its particles at the start (N l0^D): the contour's volume runs short at
+    # coarse spacings (-36 % at d/l0 = 5 in 3D), the particles' count does not.
+    counts = mp.read_post_csv(a.case, "bubbles.csv", ("time", "particles"))
+    start_particles = counts["particles"][counts["time"] == counts["time"].min()].sum()
+    case_number, groups = identify(a.case, dim, start_particles * mp.estimate_spacing(first) ** dim)
     bench = benchmark(dim, case_number, t[-1])
     print(f"{bench['name']}: {groups}")
     if case_number is None:
