@@ -96,6 +96,13 @@ def physical_properties(case_dir):
     return {"gravity": np.array(numbers(gravity)), "phases": phases, "sigma": sigma}
 
 
+def upward(case_dir):
+    """The unit vector against gravity (constant/physicalProperties), with 3 components; y where g = 0."""
+    g = physical_properties(case_dir)["gravity"]
+    up = -g / np.linalg.norm(g) if np.linalg.norm(g) > 0 else np.eye(len(g))[1]
+    return np.pad(up, (0, 3 - len(up)))
+
+
 # ---------------------------------------------------------------------------------------------------------- reading
 def list_times(case_dir):
     """[(time, time_name)] from case_dir/particles.pvd, sorted by time; a time listed twice keeps its last entry."""

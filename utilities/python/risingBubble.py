@@ -48,9 +48,10 @@ HYSING_CODES = {1: "TP2D", 2: "FreeLIFE", 3: "MooNMD"}
 ADELSBERGER_CODES = ("DROPS", "NaSt3D", "OpenFOAM")
 
 
-def read_bubbles(case, dim, up):
+def read_bubbles(case, dim, up=None):
     """array(time, volume, shape, y_c, v_mean, bubbles) over the whole dispersed phase at each sampled time; y_c and
-    v_mean along the unit vector up."""
+    v_mean along the unit vector up (default: against the case's gravity)."""
+    up = mp.upward(case) if up is None else up
     data = mp.read_post_csv(case, "bubbles.csv", ("time", "volume", "x", "y", "z", "u", "v", "w", "surface", "particles"))
     height = sum(c * data[k] for c, k in zip(up, "xyz"))
     rise = sum(c * data[k] for c, k in zip(up, "uvw"))
@@ -254,10 +255,7 @@ def main():
     out = os.path.join(a.case, "postProcessing")
     first = mp.read_time(a.case, mp.list_times(a.case)[0][1])["points"]
     dim = mp.dimension(first)
-    props = mp.physical_properties(a.case)
-    up = -props["gravity"] / np.linalg.norm(props["gravity"]) if np.linalg.norm(props["gravity"]) > 0 else \
-        np.eye(dim)[1]
-    up = np.pad(up, (0, 3 - len(up)))
+    up = mp.upward(a.case)
     series = read_bubbles(a.case, dim, up)
     if len(series) < 3:
         raise mp.PostError(f"{a.case}/postProcessing/bubbles.csv: {len(series)} sampled time(s); the rise velocity needs "
