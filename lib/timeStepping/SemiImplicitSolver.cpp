@@ -607,7 +607,15 @@ std::string SemiImplicitSolver<D>::particleDescription(int i) const {
 template <int D>
 std::string SemiImplicitSolver<D>::stepAdvice() const {
     const std::string key = goodDtLimit_;
-    if (key == "deltaT") return "reduce deltaT in system/controlDict (it set the time step from the last good state)";
+    if (key == "deltaT") {
+        std::string advice = "reduce deltaT in system/controlDict (it set the time step from the last good state)";
+        // Below the stability limits a smaller step is not always calmer: the number-density part of Eq. (10)
+        // acts once per step, and a still tank moves more as dt shrinks (doc/validation.md, "The time step").
+        if (s_.schemes.gamma > 0 || s_.schemes.densityRelaxationTime > 0)
+            advice += "; if a smaller deltaT makes it worse, the number-density part of the PPE source is the likelier "
+                      "cause: lower gamma or lengthen densityRelaxationTime in system/mpsSchemes";
+        return advice;
+    }
     const char* why = key == "maxCourant"    ? "the Courant limit"
                       : key == "maxDiffusion" ? "the explicit viscous limit"
                                               : "the capillary limit";
