@@ -129,7 +129,8 @@ SchemeSettings readSchemes(const std::string& caseDir) {
     s.wallDensity = d.getChoice("wallDensity", s.wallDensity, {"local", "densest"});
 
     const DictEntry fsRoot = d.optionalMap("freeSurface");
-    fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio"});
+    fsRoot.allowKeys({"densityRatio", "neighbourRatio", "splashRatio", "densityPart"});
+    s.surfaceDensityPart = fsRoot.getChoice("densityPart", s.surfaceDensityPart, {"everywhere", "awayFromSurface"});
     s.surfaceDensityRatio = fractionOr(fsRoot, "densityRatio", s.surfaceDensityRatio);
     s.surfaceNeighbourRatio = fractionOr(fsRoot, "neighbourRatio", s.surfaceNeighbourRatio);
     s.surfaceSplashRatio = fractionOr(fsRoot, "splashRatio", s.surfaceSplashRatio);

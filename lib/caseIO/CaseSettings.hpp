@@ -78,6 +78,10 @@ struct SchemeSettings {
     double surfaceDensityRatio = 0.97;
     double surfaceNeighbourRatio = 0.85;
     double surfaceSplashRatio = 0.8;
+    // Where the number-density part of Eq. (10) acts: "everywhere" (the paper) or "awayFromSurface", not on particles
+    // with a free-surface particle within reGradient, whose number density is short by the kernel's cut support, not
+    // by compression (PressureGradient.hpp besideFreeSurface).
+    std::string surfaceDensityPart = "everywhere";
     bool stabilisingTerm = true; // the P'_min term of Eq. (12)
     bool correctiveMatrix = false; // Khayyer & Gotoh (2011) correction of the gradient (PressureGradient.hpp)
     bool collision = true;       // Eqs. (20)-(21)

@@ -107,11 +107,29 @@ MMPS_HD double ppeCoefficient(double r, double rhoi, double rhoj, const MpsConst
 // b = -(1 - gamma) div u*/dt + gamma (n* - n0)/(n0 dt^2), from particle i's continuitySums of u*: Eq. (6)'s
 // divergence and Eq. (9)'s number density as the paper has them, or with `wendland` (mpsSchemes sourceKernel) both
 // those of the smooth kernel, the paper's Eqs. (6) and (9) being biased by particle disorder.
-MMPS_HD double mixedSource(const ContinuitySums& s, const MpsConstants& c, double gamma, double dt, bool wendland) {
+MMPS_HD double densitySourcePart(const ContinuitySums& s, const MpsConstants& c, double gamma, double dt, bool wendland) {
     if (wendland)  // the relative density error over kappa (about n0 + W_s(0), the sum with the particle itself): then
                    // the density part is the time integral of the divergence part
-        return -(1.0 - gamma) * s.div / dt + gamma * (s.nWendland - c.n0WendlandG) / (c.kappaWendlandG * dt * dt);
-    return -(1.0 - gamma) * s.div / dt + gamma * (s.n - c.n0G) / (c.n0G * dt * dt);
+        return gamma * (s.nWendland - c.n0WendlandG) / (c.kappaWendlandG * dt * dt);
+    return gamma * (s.n - c.n0G) / (c.n0G * dt * dt);
+}
+MMPS_HD double mixedSource(const ContinuitySums& s, const MpsConstants& c, double gamma, double dt, bool wendland) {
+    return -(1.0 - gamma) * s.div / dt + densitySourcePart(s, c, gamma, dt, wendland);
+}
+
+// mpsSchemes freeSurface.densityPart: awayFromSurface. A particle in the PPE with a pressure-carrying neighbour
+// within re that is not (a free-surface particle, p = 0) has its kernel support cut by the surface: its number
+// density is short of n0 by geometry, not by expansion, and the density part of Eq. (10) reads that shortfall as
+// expansion, with a pressure that grows as 1/dt at a fixed gamma or relaxation time. Such particles keep the
+// divergence part only. Measured on hydrostaticTank2D at l0 = 0.02 (largest speed to t = 1 at deltaT 1e-3, 5e-4,
+// 2.5e-4): 0.23, 2.1 m/s and past the bound with it; 0.18, 0.20, 0.19 m/s without it (densityRelaxationTime 0.1 s).
+template <int D>
+MMPS_HD bool besideFreeSurface(int i, const ParticleView<D>& p, const char* inSystem, double re) {
+    bool beside = false;
+    p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double) {
+        beside = beside || (carriesPressure(p.kind[j]) && !inSystem[j]);
+    });
+    return beside;
 }
 
 // surfaceTension.model: pressureJump. The PPE row of i (Eq. 13) on P_i - P_j less the expected jump J_ij moves

@@ -49,6 +49,8 @@ std::string ActiveModels::describe() const {
     };
     add(gravity, "gravity");
     add(densitySmoothing, "density smoothing (Eq. 3)");
+    add(densityPartAwayFromSurface, "no number-density part of Eq. (10) beside the free surface "
+                                    "(freeSurface.densityPart: awayFromSurface, not the paper's)");
     add(localWallDensity, "wall particles at the density of the fluid beside them (wallDensity: local, where the paper is silent)");
     add(surfaceTension && !laplaceJump, "surface tension (CSF Eq. 14, colour Eqs. 15-16, CCSF curvature Eqs. 18-19)");
     add(laplaceJump, "surface tension (the Laplace jump of the CCSF curvature, Eqs. 16-19, carried by Eqs. 12-13: "
@@ -158,6 +160,7 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                          "leave part of the box empty (an empty region in system/generateDict) or mark a phase "
                          "compressible: true (Eq. 11)");
     models_.densitySmoothing = phasesPresent > 1 && s_.schemes.densitySmoothing;
+    models_.densityPartAwayFromSurface = models_.freeSurface && s_.schemes.surfaceDensityPart == "awayFromSurface";
     {
         double rhoMin = 0, rhoMax = 0;
         for (std::size_t k = 0; k < phasePresent.size(); ++k)
@@ -255,6 +258,7 @@ cuda::DeviceStepSetup<D> SemiImplicitSolver<D>::deviceSetup() const {
     d.viscosityMean = models_.viscosityMean;
     d.densitySmoothing = models_.densitySmoothing, d.surfaceTension = models_.surfaceTension;
     d.localWallDensity = models_.localWallDensity;
+    d.densityPartAwayFromSurface = models_.densityPartAwayFromSurface;
     d.laplaceJump = models_.laplaceJump;
     d.compressible = models_.compressible, d.freeSurface = models_.freeSurface;
     d.pressureGradient = models_.pressureGradient, d.collision = models_.collision;
@@ -428,6 +432,13 @@ void SemiImplicitSolver<D>::assemblePressureEquation(const ParticleView<D>& v, d
         inSystem_[i] = 1;
         source_[i] = mixedSource(sums, c, gamma, dt, wendland) + laplaceJumpSource(i, v, c, jump);
     });
+    if (models_.densityPartAwayFromSurface && gamma > 0) {
+        const char* in = inSystem_.data();
+        cpu::forEachParticle(n, [&](int i) {  // freeSurface.densityPart: no density part beside the surface
+            if (in[i] && besideFreeSurface(i, v, in, c.reG))
+                source_[i] -= densitySourcePart(continuitySums(i, v, v.velocity, c, wendland), c, gamma, dt, wendland);
+        });
+    }
     const double* diagonal = nullptr;
     if (models_.compressible) {
         // Eq. (11) divided by rho_i like Eq. (13): the term P_i / (rho_i C_s^2 dt^2) moves to the diagonal.

@@ -40,6 +40,7 @@ struct ActiveModels {
     bool particleShifting = false; // mpsSchemes particleShifting.enabled (not in the paper)
     bool densitySmoothing = false; // several phases present and densitySmoothing.enabled
     bool localWallDensity = false; // phases of different densities present and wallDensity: local
+    bool densityPartAwayFromSurface = false; // a free surface and freeSurface.densityPart: awayFromSurface
     bool surfaceTension = false;   // sigma > 0 between two phases that are present
     bool laplaceJump = false;      // surfaceTension.model: pressureJump (the jump in Eqs. 12-13 replaces Eq. 14)
     bool compressible = false;     // a compressible phase is present (Eq. 11)

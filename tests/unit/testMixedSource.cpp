@@ -3,7 +3,9 @@
 // fixed gamma relaxes it with the time constant dt / gamma, and mpsSchemes densityRelaxationTime (gamma = dt / tau
 // in every step) with tau whatever the step.
 #include "CaseFixture.hpp"
+#include "Lattice.hpp"
 #include "caseIO/CaseSettings.hpp"
+#include "models/PressureGradient.hpp"
 #include "preprocessing/ParticleGenerator.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
@@ -77,4 +79,27 @@ TEST_CASE("mixed source: the density error relaxes as dt / gamma, or with densit
     // Bounds: tau' between 0.6 and 1 tau.
     CHECK(tauFine > std::exp(-0.06 / 0.06));
     CHECK(tauFine < std::exp(-0.06 / 0.1));
+}
+
+TEST_CASE("freeSurface.densityPart: awayFromSurface finds the particles whose support the surface cuts",
+          "[unit][solver]") {
+    // A 20 x 20 lattice whose top row is the free surface (out of the PPE, p = 0): the rows within re = 2.1 l0 below
+    // it are beside the surface, those farther are not; a dummy (carries no pressure) out of the system does not count.
+    const double l0 = 0.01, re = 2.1 * l0;
+    mmps::test::Lattice<2> lat(20, l0, re, 0.0);
+    std::vector<char> inSystem(lat.x.size(), 1);
+    for (std::size_t i = 0; i < lat.x.size(); ++i) {
+        if (lat.x[i][1] > 18.5 * l0) inSystem[i] = 0;                  // the surface row
+        if (lat.x[i][0] < 0.5 * l0) lat.kind[i] = dummyKind, inSystem[i] = 0;  // a dummy column at x = 0
+    }
+    lat.refresh();
+    int beside = 0;
+    for (std::size_t i = 0; i < lat.x.size(); ++i) {
+        if (!inSystem[i]) continue;
+        const double depth = 19 * l0 - lat.x[i][1];  // rows below the surface, in metres
+        const bool expected = depth <= re + 1e-12;
+        CHECK(besideFreeSurface<2>(int(i), lat.view, inSystem.data(), re) == expected);
+        beside += expected;
+    }
+    CHECK(beside == 2 * 19);  // the two rows below the surface, the dummy column left out
 }

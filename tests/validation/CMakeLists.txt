@@ -4,9 +4,10 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTemplate.sh ${CMAKE_SOURCE_DIR} ${CMAKE_B
 
 # Hydrostatic tank 2D, l0 = H/25: bottom pressure within 2 % of rho g H over the last 20 % of the run
 # (the issue's target), no particle leaves the tank, pressure profile rms within 3 % of rho g H.
-# Measured with the template's corrective-matrix gradient: +0.03 %, 1.3 % (the largest speed over every step, 0.10 sqrt(gH), is
-# written to validation.csv; the issue's 0.01 is not met, doc/validation.md). The rms speed over the same last 20 %
-# checks that the motion levels off: 0.015 sqrt(gH) measured; without the correction it grows to 0.032 there.
+# Measured with the template's corrective-matrix gradient and no density part beside the surface (2026-12-21):
+# +0.13 %, 0.63 % (the largest speed over every step, 0.082 sqrt(gH), is written to validation.csv; the issue's 0.01
+# is not met, doc/validation.md). The rms speed over the same last 20 % checks that the motion levels off:
+# 0.0136 sqrt(gH) measured (0.015 with the density part everywhere); without the correction it grows to 0.032 there.
 add_test(NAME hydrostaticTank2D COMMAND ${run} hydrostaticTank2D 0.02 --
          "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03"
          "rms_speed_over_sqrt_gH<=0.025")

@@ -591,6 +591,11 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
                 src[i] += diag[i] * ((1.0 + beta) * memory - beta) * v.pressure[i] +
                           (rest ? d * (1.0 - memory) * rest[i] : 0.0);  // the CPU's product, bit for bit
         });
+        if (detect && gamma > 0 && s.densityPartAwayFromSurface)  // as the CPU's assemblePressureEquation
+            forEachParticle(n, [=] __device__(int i) {
+                if (in[i] && besideFreeSurface(i, v, in, c.reG))
+                    src[i] -= densitySourcePart(continuitySums(i, v, v.velocity, c, wendland), c, gamma, dt, wendland);
+            });
     }
     report.ppeAssembly += since(t0);
     if (s.acousticDamping)

@@ -31,6 +31,7 @@ struct DeviceStepSetup {
     Vec<D> gravity;
     bool viscosity = false, implicitViscosity = false, densitySmoothing = false, surfaceTension = false;
     bool localWallDensity = false;  // mpsSchemes wallDensity: local (DensitySmoothing.hpp wallDensity)
+    bool densityPartAwayFromSurface = false;  // mpsSchemes freeSurface.densityPart: awayFromSurface
     bool pressurePredictor = false;  // viscosity.pressurePredictor with the implicit scheme
     bool viscousStressTranspose = false;  // viscosity.stress: full (models/ViscousStress.hpp)
     ViscosityMean viscosityMean = ViscosityMean::harmonic;  // viscosity.interfaceMean (models/Viscosity.hpp)
