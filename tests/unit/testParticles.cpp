@@ -36,17 +36,26 @@ TEST_CASE("generator: lattice, walls and regions in 2D", "[unit][generate]") {
     CHECK(ps.count(wallKind) == std::size_t(22 * 17 - 20 * 15));
 }
 
-TEST_CASE("generator: later regions override earlier ones, empty regions remove particles (3D)", "[unit][generate]") {
+namespace {
+// The particles that mmpsGenerate makes from these two dictionaries (the rest of the dam-break case).
+template <int D>
+ParticleSet<D> generatedFrom(const std::string& generateDict, const std::string& physicalProperties) {
     auto files = mmps::test::damBreakDictionaries();
-    files["system/generateDict"] =
+    files["system/generateDict"] = generateDict;
+    files["constant/physicalProperties"] = physicalProperties;
+    CaseFixture c(files);
+    const CaseSettings s = readCase(c.dir());
+    return generateParticles<D>(s.generate, latticeBox(s.generate, s.schemes));
+}
+} // namespace
+
+TEST_CASE("generator: later regions override earlier ones, empty regions remove particles (3D)", "[unit][generate]") {
+    const ParticleSet<3> ps = generatedFrom<3>(
         "spacing: 0.1\ndomain: {min: [0, 0, 0], max: [1, 1, 1]}\nregions:\n"
         "  - {type: box, min: [0, 0, 0], max: [1, 1, 1], phase: water}\n"
         "  - {type: sphere, centre: [0.5, 0.5, 0.5], radius: 0.3, phase: air, velocity: [0, 1, 0]}\n"
-        "  - {type: cylinder, base: [0.5, 0.8, 0.5], axis: [0, 0.2, 0], radius: 0.15, empty: true}\n";
-    files["constant/physicalProperties"] = "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
-    CaseFixture c(files);
-    const CaseSettings s = readCase(c.dir());
-    const ParticleSet<3> ps = generateParticles<3>(s.generate, latticeBox(s.generate, s.schemes));
+        "  - {type: cylinder, base: [0.5, 0.8, 0.5], axis: [0, 0.2, 0], radius: 0.15, empty: true}\n",
+        "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n");
     std::size_t air = 0, water = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
         if (ps.kind[i] != fluidKind) continue;
@@ -70,17 +79,13 @@ TEST_CASE("generator: later regions override earlier ones, empty regions remove 
 }
 
 TEST_CASE("generator: ellipse, ellipsoid and polygon regions hold exactly their lattice sites", "[unit][generate]") {
-    auto files = mmps::test::damBreakDictionaries();
-    files["system/generateDict"] =
+    const ParticleSet<2> ps = generatedFrom<2>(
         "spacing: 0.05\ndomain: {min: [0, 0], max: [1, 1]}\nregions:\n"
         "  - {type: box, min: [0, 0], max: [1, 1], phase: water}\n"
         "  - {type: ellipse, centre: [0.5, 0.3], semiAxes: [0.3, 0.15], phase: air}\n"
         // a triangle with a notch (a non-convex outline, clockwise): the even-odd rule
-        "  - {type: polygon, vertices: [[0.1, 0.6], [0.5, 0.95], [0.9, 0.6], [0.5, 0.75]], phase: air}\n";
-    files["constant/physicalProperties"] = "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
-    CaseFixture c(files);
-    const CaseSettings s = readCase(c.dir());
-    const ParticleSet<2> ps = generateParticles<2>(s.generate, latticeBox(s.generate, s.schemes));
+        "  - {type: polygon, vertices: [[0.1, 0.6], [0.5, 0.95], [0.9, 0.6], [0.5, 0.75]], phase: air}\n",
+        "gravity: [0, -9.81]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n");
     // The same test written independently: inside the ellipse, or inside the notched triangle (above both lower
     // edges through (0.5, 0.75), below both upper edges through (0.5, 0.95)).
     auto expectAir = [](double x, double y) {
@@ -99,14 +104,11 @@ TEST_CASE("generator: ellipse, ellipsoid and polygon regions hold exactly their 
     CHECK(air == expected);
     CHECK(air > 60);
 
-    files["system/generateDict"] =
+    const ParticleSet<3> ps3 = generatedFrom<3>(
         "spacing: 0.1\ndomain: {min: [0, 0, 0], max: [1, 1, 1]}\nregions:\n"
         "  - {type: box, min: [0, 0, 0], max: [1, 1, 1], phase: water}\n"
-        "  - {type: ellipsoid, centre: [0.5, 0.5, 0.5], semiAxes: [0.4, 0.2, 0.3], phase: air}\n";
-    files["constant/physicalProperties"] = "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n";
-    CaseFixture c3(files);
-    const CaseSettings s3 = readCase(c3.dir());
-    const ParticleSet<3> ps3 = generateParticles<3>(s3.generate, latticeBox(s3.generate, s3.schemes));
+        "  - {type: ellipsoid, centre: [0.5, 0.5, 0.5], semiAxes: [0.4, 0.2, 0.3], phase: air}\n",
+        "gravity: [0, -9.81, 0]\nphases:\n  water: {rho: 1000, mu: 1}\n  air: {rho: 1, mu: 0.1}\n");
     std::size_t air3 = 0, sites = 0;
     for (std::size_t i = 0; i < ps3.size(); ++i) air3 += ps3.kind[i] == fluidKind && ps3.phase[i] == 1;
     for (int a = 0; a < 10; ++a)
