@@ -51,14 +51,26 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     const std::string name = args.get("-name", "sample");
     std::ostringstream rows;
     rows.precision(10);
-    std::string header = "time,distance,x,y";
+    // -line: the distance along it; -at: the point's index in the list
+    std::string header = args.has("-line") ? "time,distance,x,y" : "time,point,x,y";
     if (D == 3) header += ",z";
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [dir, t] : times) {
         const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / dir / "particles.vtu").string());
         const SampledFields<D> f = sampleFields<D>(ps, phys, points, re);
-        if (dir == times.front().first)
+        if (dir == times.front().first) {
             for (const auto& n : f.names) header += "," + n;
+            // Points that no fluid particle reaches (outside the fluid or the domain) sample NaN: say which.
+            int outside = 0;
+            std::string which;
+            for (std::size_t p = 0; p < points.size(); ++p)
+                if (!f.values[p].empty() && std::isnan(f.values[p][0]) && ++outside <= 5)
+                    which += (which.empty() ? "" : ", ") + std::to_string(p);
+            if (outside > 0)
+                std::printf("--> warning: %d of %zu points (%s%s) have no fluid particle within %g l0 at t = %s: their "
+                            "fields are NaN (outside the fluid or the domain)\n", outside, points.size(), which.c_str(),
+                            outside > 5 ? ", ..." : "", re / l0, dir.c_str());
+        }
         for (std::size_t p = 0; p < points.size(); ++p) {
             rows << t << ',' << distance[p];
             for (int k = 0; k < D; ++k) rows << ',' << points[p][k];
