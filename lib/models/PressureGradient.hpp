@@ -132,6 +132,15 @@ MMPS_HD bool besideFreeSurface(int i, const ParticleView<D>& p, const char* inSy
     return beside;
 }
 
+// The volume a fluid particle stands for in the phase volumes of stability.csv (particleVolume): l0^D where the
+// free surface cuts its support (on the surface or beside it, whose number density is short by geometry), else
+// l0^D n0/n. Counting only the surface particles so, a dam break's water "grew" by 4.8 % as it splashed.
+template <int D>
+MMPS_HD double monitoredVolume(int i, const ParticleView<D>& p, const char* inSystem, double re, double cell, double n0,
+                               double n, bool freeSurface) {
+    return particleVolume(cell, n0, n, freeSurface && (!inSystem[i] || besideFreeSurface(i, p, inSystem, re)));
+}
+
 // surfaceTension.model: pressureJump. The PPE row of i (Eq. 13) on P_i - P_j less the expected jump J_ij moves
 // sum_j a_ij J_ij to its source: the matrix is unchanged (symmetric) and the solution carries the jump.
 template <int D>

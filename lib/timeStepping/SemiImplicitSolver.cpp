@@ -996,9 +996,16 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
     r.stranded = stranded;
     r.phaseVolume.assign(s_.physics.phases.size(), 0.0);
     const double cell = std::pow(c_.l0, D);
-    for (int i = 0; i < n && i < int(n_.size()); ++i)
-        if (ps_.kind[i] == fluidKind)
-            r.phaseVolume[ps_.phase[i]] += particleVolume(cell, c_.n0G, n_[i], models_.freeSurface && surface_[i]);
+    if (int(n_.size()) >= n && int(inSystem_.size()) >= n) {
+        std::vector<double> volume(std::size_t(n), 0.0);  // in parallel (a neighbour pass with a free surface), summed in order
+        const char* in = inSystem_.data();
+        const bool freeSurface = models_.freeSurface;
+        cpu::forEachParticle(n, [&](int i) {
+            if (v.kind[i] == fluidKind) volume[i] = monitoredVolume(i, v, in, re, cell, c_.n0G, n_[i], freeSurface);
+        });
+        for (int i = 0; i < n; ++i)
+            if (ps_.kind[i] == fluidKind) r.phaseVolume[ps_.phase[i]] += volume[i];
+    }
     monitor_->record(r);
     checkSpeed(r.maxSpeed);
 }

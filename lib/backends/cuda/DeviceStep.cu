@@ -724,12 +724,13 @@ DeviceStability DeviceStep<D>::stability() {
     const double n0 = m.s.c.n0G;
     const char* in = m.inSystem.data();
     const bool freeSurface = m.s.freeSurface;
+    const double reG = m.s.c.reG;
     st.phaseVolume.assign(m.phases, 0.0);
     for (int ph = 0; ph < m.phases; ++ph)
         st.phaseVolume[ph] = thrust::transform_reduce(
             thrust::device, first, last,
             [=] __device__(int i) -> double {
-                return v.kind[i] == fluidKind && v.phase[i] == ph ? particleVolume(cell, n0, nd[i], freeSurface && !in[i]) : 0.0;
+                return v.kind[i] == fluidKind && v.phase[i] == ph ? monitoredVolume(i, v, in, reG, cell, n0, nd[i], freeSurface) : 0.0;
             },
             0.0, thrust::plus<double>());
     return st;
