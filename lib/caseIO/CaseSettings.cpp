@@ -466,7 +466,7 @@ ControlSettings readControlDict(const std::string& caseDir) {
             else e.allowKeys({"type", "interval", "phase", "linkDistance", "smoothingRadius"});
             f.interval = positive(e, "interval");
             if (e.has("phase")) f.phase = e.at("phase").asString();
-            f.linkDistance = positiveOr(e, "linkDistance", f.linkDistance);
+            if (f.type != "energy") f.linkDistance = positiveOr(e, "linkDistance", f.linkDistance);  // energy takes no bubbles
             if (f.type == "bubbles") f.smoothingRadius = positiveOr(e, "smoothingRadius", f.smoothingRadius);
             if (f.type == "pressureJump") f.band = positiveOr(e, "band", f.band);
             c.functions.push_back(f);
