@@ -1076,9 +1076,18 @@ bool SemiImplicitSolver<D>::rereadControlDict() {
     std::string later;
     auto note = [&](const char* key, bool differs) { if (differs) later += std::string(later.empty() ? "" : ", ") + key; };
     note("threads", c.threads != now.threads);
-    note("backend", c.backend != s_.control.backend && !(c.backend == "auto"));
+    note("backend", c.backend != s_.control.backend);
     note("writeFields", c.writeFields != now.writeFields);
-    note("functions", c.functions.size() != now.functions.size());
+    auto sameFunctions = [](const std::vector<FunctionObject>& a, const std::vector<FunctionObject>& b) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t k = 0; k < a.size(); ++k)
+            if (a[k].name != b[k].name || a[k].type != b[k].type || a[k].interval != b[k].interval ||
+                a[k].phase != b[k].phase || a[k].linkDistance != b[k].linkDistance ||
+                a[k].smoothingRadius != b[k].smoothingRadius || a[k].band != b[k].band)
+                return false;
+        return true;
+    };
+    note("functions", !sameFunctions(c.functions, now.functions));
     if (!later.empty() && later != pendingAtRestart_)
         log::info("system/controlDict: " + later + " changed; the run goes on with the values it started with, and a "
                   "restart (startFrom: latestTime) takes the new ones");
