@@ -11,8 +11,9 @@ set(run ${CMAKE_CURRENT_SOURCE_DIR}/runTemplate.sh ${CMAKE_SOURCE_DIR} ${CMAKE_B
 add_test(NAME hydrostaticTank2D COMMAND ${run} hydrostaticTank2D 0.02 --
          "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03"
          "rms_speed_over_sqrt_gH<=0.025")
-# Hydrostatic tank 3D at the template spacing l0 = H/20, to t = 0.5 s: the same targets. Measured +0.06 %, 0.6 %
-# (without the corrective matrix +1.6 %, 2.2 %). The rms speed (0.024 sqrt(gH), 0.035 without) is not checked:
+# Hydrostatic tank 3D at the template spacing l0 = H/20, to t = 0.5 s: the same targets. Measured +0.51 %, 1.9 %
+# (2026-12-21, no density part beside the surface; +0.06 %, 0.6 % with it, which collapsed the tank at a quarter of
+# the step; without the corrective matrix +1.6 %, 2.2 %). The rms speed (0.024 sqrt(gH), 0.035 without) is not checked:
 # at t = 0.5 it has only just levelled off.
 add_test(NAME hydrostaticTank3D COMMAND ${run} hydrostaticTank3D 0.01 system/controlDict:endTime=0.5 --
          "bottom_pressure.rel_error<=0.02" "particles_left_tank<=0" "pressure_profile_rms_rel<=0.03")
