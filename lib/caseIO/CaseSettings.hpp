@@ -21,6 +21,10 @@ struct FunctionObject {
     double linkDistance = 1.5;    // bubbles: linking distance / l0
     double smoothingRadius = 3.0; // bubbles: phase-field radius / l0
     double band = 4.0;            // pressureJump: the interface band left out of the means / l0
+    bool operator==(const FunctionObject& o) const {
+        return name == o.name && type == o.type && interval == o.interval && phase == o.phase &&
+               linkDistance == o.linkDistance && smoothingRadius == o.smoothingRadius && band == o.band;
+    }
 };
 
 // system/controlDict

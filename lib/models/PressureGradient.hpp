@@ -124,10 +124,14 @@ MMPS_HD double mixedSource(const ContinuitySums& s, const MpsConstants& c, doubl
 // divergence part only. Measured on hydrostaticTank2D at l0 = 0.02 (largest speed to t = 1 at deltaT 1e-3, 5e-4,
 // 2.5e-4): 0.23, 2.1 m/s and past the bound with it; 0.18, 0.20, 0.19 m/s without it (densityRelaxationTime 0.1 s).
 template <int D>
+MMPS_HD bool outOfPressureSystem(int j, const ParticleView<D>& p, const char* inSystem) {
+    return carriesPressure(p.kind[j]) && !inSystem[j];  // a free-surface particle (p = 0)
+}
+template <int D>
 MMPS_HD bool besideFreeSurface(int i, const ParticleView<D>& p, const char* inSystem, double re) {
     bool beside = false;
     p.grid.forEachNear(p.position, p.position[i], re, [&](int j, const Vec<D>&, double) {
-        beside = beside || (carriesPressure(p.kind[j]) && !inSystem[j]);
+        beside = beside || outOfPressureSystem(j, p, inSystem);
     });
     return beside;
 }

@@ -979,33 +979,33 @@ void SemiImplicitSolver<D>::monitorStability(double dt) {
     const double re = c_.reG;
     double minDistance = 1e300, u2 = 0;
     int stranded = 0;
+    // Each fluid particle's volume (monitoredVolume), from the same neighbour pass; summed per phase in order below.
+    const bool volumes = int(n_.size()) >= n && int(inSystem_.size()) >= n;
+    const char* in = inSystem_.data();
+    const bool freeSurface = models_.freeSurface;
+    const double cell = std::pow(c_.l0, D);
+    std::vector<double> volume(volumes ? std::size_t(n) : 0, 0.0);
 #pragma omp parallel for schedule(static) reduction(min : minDistance) reduction(max : u2) reduction(+ : stranded)
     for (int i = 0; i < n; ++i) {
         if (v.kind[i] != fluidKind) continue;
         u2 = std::max(u2, norm2(ps_.velocity[i]));
         int same = 0, other = 0;
+        bool cut = false;  // a neighbour out of the PPE: the free surface cuts i's support (besideFreeSurface)
         v.grid.forEachNear(v.position, v.position[i], re, [&](int j, const Vec<D>&, double r) {
+            if (volumes && freeSurface) cut = cut || outOfPressureSystem(j, v, in);
             if (j == i) return;
             minDistance = std::min(minDistance, r);
             if (v.kind[j] == fluidKind) (v.phase[j] == v.phase[i] ? same : other)++;
         });
         stranded += (same == 0 && other > 0);
+        if (volumes) volume[i] = particleVolume(cell, c_.n0G, n_[i], freeSurface && cut);
     }
     r.maxSpeed = std::sqrt(u2);
     r.minDistance = minDistance < 1e300 ? minDistance / c_.l0 : 0.0;
     r.stranded = stranded;
     r.phaseVolume.assign(s_.physics.phases.size(), 0.0);
-    const double cell = std::pow(c_.l0, D);
-    if (int(n_.size()) >= n && int(inSystem_.size()) >= n) {
-        std::vector<double> volume(std::size_t(n), 0.0);  // in parallel (a neighbour pass with a free surface), summed in order
-        const char* in = inSystem_.data();
-        const bool freeSurface = models_.freeSurface;
-        cpu::forEachParticle(n, [&](int i) {
-            if (v.kind[i] == fluidKind) volume[i] = monitoredVolume(i, v, in, re, cell, c_.n0G, n_[i], freeSurface);
-        });
-        for (int i = 0; i < n; ++i)
-            if (ps_.kind[i] == fluidKind) r.phaseVolume[ps_.phase[i]] += volume[i];
-    }
+    for (int i = 0; i < n && volumes; ++i)
+        if (ps_.kind[i] == fluidKind) r.phaseVolume[ps_.phase[i]] += volume[i];
     monitor_->record(r);
     checkSpeed(r.maxSpeed);
 }
@@ -1078,16 +1078,7 @@ bool SemiImplicitSolver<D>::rereadControlDict() {
     note("threads", c.threads != now.threads);
     note("backend", c.backend != s_.control.backend);
     note("writeFields", c.writeFields != now.writeFields);
-    auto sameFunctions = [](const std::vector<FunctionObject>& a, const std::vector<FunctionObject>& b) {
-        if (a.size() != b.size()) return false;
-        for (std::size_t k = 0; k < a.size(); ++k)
-            if (a[k].name != b[k].name || a[k].type != b[k].type || a[k].interval != b[k].interval ||
-                a[k].phase != b[k].phase || a[k].linkDistance != b[k].linkDistance ||
-                a[k].smoothingRadius != b[k].smoothingRadius || a[k].band != b[k].band)
-                return false;
-        return true;
-    };
-    note("functions", !sameFunctions(c.functions, now.functions));
+    note("functions", !(c.functions == now.functions));
     if (!later.empty() && later != pendingAtRestart_)
         log::info("system/controlDict: " + later + " changed; the run goes on with the values it started with, and a "
                   "restart (startFrom: latestTime) takes the new ones");
