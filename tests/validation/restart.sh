@@ -132,6 +132,8 @@ cp -r "$work/A" "$work/G"
 [ -f "$work/G/0/uniform/time" ] || fail "G: the first run wrote no run state into 0/ (the test needs restState: equilibrium)"
 mmpsGenerate -case "$work/G" > "$work/G/log.mmpsGenerate" 2>&1 || fail "G: generating again failed"
 [ -e "$work/G/0/uniform" ] && fail "G: generating again left the old run state in 0/uniform"
+grep -q "later time director.* are from a run of the particles replaced now" "$work/G/log.mmpsGenerate" ||
+  fail "G: generating again did not warn of the run's later time directories"
 set_entry "$work/G" endTime 0.01
 mmpsSolver -case "$work/G" > "$work/G/log.2" 2>&1 || fail "G: the run after generating again failed: $(tail -1 "$work/G/log.2")"
 

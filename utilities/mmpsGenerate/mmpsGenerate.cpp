@@ -2,12 +2,15 @@
 #include "caseIO/CaseSettings.hpp"
 #include "core/Application.hpp"
 #include "core/Error.hpp"
+#include "core/Log.hpp"
 #include "output/ParticleIO.hpp"
 #include "preprocessing/ParticleGenerator.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 using namespace mmps;
 namespace fs = std::filesystem;
@@ -34,6 +37,17 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
     // to the particles just replaced, and a start would read it as a restart of them.
     if (fs::remove_all(dir / "uniform") > 0)
         std::printf("  removed %s: the run state of the particles it replaces\n", (dir / "uniform").string().c_str());
+    // A run's later time directories continue the particles just replaced: say so, since particles.pvd lists them
+    // beside the new 0/ and a start from latestTime would take them up.
+    std::vector<std::string> later;
+    for (const auto& [name, t] : listTimes(caseDir))
+        if (t > 0) later.push_back(name);
+    if (!later.empty())
+        log::warning(std::to_string(later.size()) + " later time director" + (later.size() > 1 ? "ies (" : "y (") +
+                     later.front() + (later.size() > 1 ? " ... " + later.back() : "") + ") of case '" + caseDir +
+                     "' are from a run of the particles replaced now: particles.pvd still lists them and startFrom "
+                     "latestTime would restart from them; remove them (Allclean, or cleanCase in an Allrun) before "
+                     "a run from 0");
     return 0;
 }
 
