@@ -60,7 +60,10 @@ void StabilityMonitor::record(const StabilityRecord& r) {
         }
     }
     out_ << '\n';
-    if (++records_ % 200 == 0) out_.flush();
+    // Every row flushed: a second Ctrl-C ends the process without closing the file, and a restart appends after the
+    // last written time, so rows left in the buffer would be a gap (one write a step costs nothing beside the step).
+    ++records_;
+    out_.flush();
     if (!out_) throw SolverError("cannot write " + file_);
     ppeFailures_ += !r.ppeConverged;
     if (r.maxSpeed > maxSpeed_) maxSpeed_ = r.maxSpeed, maxSpeedTime_ = r.time;
@@ -97,6 +100,14 @@ std::vector<std::string> StabilityMonitor::warnings(const std::string& advice) c
                           "and the result is not to be trusted; ", 100 * worstVolumeChange_[k]);
             out.emplace_back("the volume of phase " + phases_[k] + buf + advice);
         }
+    // A PPE that stops at maxIter leaves the velocity short of divergence-free; in a few steps it is made up, in
+    // many the run is not the scheme's. (Each unconverged step is also counted in the summary.)
+    if (ppeFailures_ > std::max(10L, records_ / 100)) {
+        std::snprintf(buf, sizeof buf, "the PPE did not converge in %ld of %ld steps: the pressure, and so the run, is "
+                      "not to be trusted; ", ppeFailures_, records_);
+        out.emplace_back(std::string(buf) + "raise maxIter (or loosen tolerance) in system/mpsSolution, or try solver: "
+                         "CHOLMOD there (the CPU backend)");
+    }
     if (overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
         std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
                       "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);

@@ -79,3 +79,25 @@ TEST_CASE("The over-bound note names the phase of the fastest particles", "[stab
     CHECK(notes[0].find("the fastest particle of phase air in 25 of them, water in 5") != std::string::npos);
     fs::remove_all(dir);
 }
+
+TEST_CASE("A PPE that stops short in many steps ends the run with a warning, a few such steps do not", "[stability]") {
+    const fs::path dir = fs::temp_directory_path() / "mmpsStabilityMonitorPpe";
+    fs::remove_all(dir);
+    const auto warningsWith = [&](int unconverged) {
+        StabilityMonitor monitor(dir.string(), {"water"}, 1.0, 0.0, 0);
+        for (int k = 0; k < 2000; ++k) {
+            StabilityRecord r;
+            r.time = 0.01 * (k + 1), r.step = k + 1, r.dt = 0.01, r.ppeConverged = k >= unconverged;
+            r.maxSpeed = 0.5, r.minDistance = 0.8, r.phaseVolume = {1.0};
+            monitor.record(r);
+        }
+        return monitor.warnings("advice");
+    };
+    CHECK(warningsWith(0).empty());
+    CHECK(warningsWith(20).empty());  // 1 % of the steps: the next steps make it up
+    const std::vector<std::string> w = warningsWith(2000);
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].find("PPE did not converge in 2000 of 2000 steps") != std::string::npos);
+    CHECK(w[0].find("maxIter") != std::string::npos);
+    fs::remove_all(dir);
+}
