@@ -3,6 +3,7 @@
 #include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
 #include "output/RunState.hpp"
 #include "preprocessing/ParticleGenerator.hpp"
@@ -65,8 +66,7 @@ void setAsideLaterTimes(const CaseSettings& s, const std::string& startName, dou
         return;
     }
     for (const std::string& name : later) {
-        fs::path to = fs::path(s.caseDir) / (name + ".superseded");
-        for (int k = 2; fs::exists(to); ++k) to = fs::path(s.caseDir) / (name + ".superseded." + std::to_string(k));
+        const fs::path to = supersededName((fs::path(s.caseDir) / name).string());
         std::error_code ec;
         fs::rename(fs::path(s.caseDir) / name, to, ec);
         if (ec) throw SolverError("cannot move the later time directory " + name + " aside: " + ec.message());

@@ -60,4 +60,20 @@ std::string writePostProcessingCsv(const std::string& caseDir, const std::string
     return file.string();
 }
 
+std::string supersededName(const std::string& path) {
+    std::string to = path + ".superseded";
+    for (int k = 2; fs::exists(to); ++k) to = path + ".superseded." + std::to_string(k);
+    return to;
+}
+
+void keepSupersededRows(const std::string& file, long droppedRows) {
+    if (droppedRows <= 0) return;
+    const std::string to = supersededName(file);
+    std::error_code ec;
+    fs::copy_file(file, to, ec);
+    if (ec) throw SolverError("cannot keep " + file + " as " + to + " before the restart drops its later rows: " + ec.message());
+    log::info("  kept " + fs::path(file).filename().string() + " as it was in " + fs::path(to).filename().string() + ": " +
+              "the restart drops its " + std::to_string(droppedRows) + " rows after the start");
+}
+
 } // namespace mmps

@@ -12,4 +12,12 @@ namespace mmps {
 std::string writePostProcessingCsv(const std::string& caseDir, const std::string& name, const std::string& header,
                                    const std::string& rows);
 
+// A free name for keeping `path` aside when a restart from an earlier time supersedes it: path.superseded, or
+// path.superseded.2, .3, ... where those are taken (the solver's later time directories, an in-run record's rows).
+std::string supersededName(const std::string& path);
+
+// A restart from an earlier time drops the rows after it from an in-run record (postProcessing/<name>.csv): the file
+// as it was is copied to supersededName(file) first, and the log says so. A failure is a SolverError naming the file.
+void keepSupersededRows(const std::string& file, long droppedRows);
+
 } // namespace mmps

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
 
 #include <algorithm>
@@ -94,8 +95,12 @@ InRunFunction<D>::InRunFunction(const FunctionObject& f, const CaseSettings& s, 
             mixable = true;
         }
         if (mixable) {
+            long dropped = 0;
             while (std::getline(in, line))
                 if (std::strtod(line.c_str(), nullptr) < keepBefore) kept += line + pad + '\n';
+                else dropped += !line.empty();
+            in.close();
+            keepSupersededRows(file.string(), dropped);
         } else {
             in.close();
             const fs::path aside = fs::path(file.string() + ".beforeRestart");

@@ -680,12 +680,16 @@ std::string SemiImplicitSolver<D>::stepAdvice() const {
     // Viscosity damps a capillary wave of a few l0 at the rate nu (pi/l0)^2, which falls short of its frequency where
     // the particle-scale Ohnesorge number is small: a drop of mu = 0.01 (Oh 0.07 at l0 = 0.02) then gains more kinetic
     // energy than its shape holds, at any deltaT, and stays bounded with both settings named here (README).
-    if (capillaryTimeStep_ > 0 && s_.control.maxCapillary > 0.25) {
+    // Each setting is named only where the case does not have it already.
+    const bool dampingMissing = models_.compressible && s_.schemes.acousticDamping < 1;
+    if (capillaryTimeStep_ > 0 && (s_.control.maxCapillary > 0.25 || dampingMissing)) {
         char oh[32];
         std::snprintf(oh, sizeof oh, "%.3g", capillaryOhnesorge_);
+        std::string set;
+        if (s_.control.maxCapillary > 0.25) set = "maxCapillary 0.25 in system/controlDict";
+        if (dampingMissing) set += std::string(set.empty() ? "" : " and ") + "compressibility.acousticDamping 1 in system/mpsSchemes";
         advice += std::string("; with surface tension where the particle-scale Ohnesorge number mu / sqrt(rho sigma l0) "
-                              "is small (here ") + oh + "), set maxCapillary 0.25 in system/controlDict and "
-                  "compressibility.acousticDamping 1 in system/mpsSchemes, which a smaller deltaT does not replace";
+                              "is small (here ") + oh + "), set " + set + ", which a smaller deltaT does not replace";
     }
     return advice;
 }
@@ -1323,7 +1327,7 @@ void SemiImplicitSolver<D>::run() {
         }
         if (!stopReason.empty())
             log::info("\nStopped by " + stopReason + " at t = " + timeName(time_) + " (written " + timeName(time_) +
-                      "/); continue with startFrom: latestTime in system/controlDict");
+                      "/); continue with " + restartSetting(time_) + " in system/controlDict");
     } catch (const SolverError& e) {
         // Keep what was computed: the last good state as a time directory, the failing one beside it.
         const std::string good = (fs::path(s_.caseDir) / timeName(lastGoodTime_)).string();
@@ -1344,7 +1348,7 @@ void SemiImplicitSolver<D>::run() {
                       (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodTime_) +
                                      " (not latestTime: the time directories written after it, to " + timeName(lastWritten) +
                                      "/, are already past the bound; that restart moves them aside)"
-                               : std::string("startFrom: latestTime")) +
+                               : restartSetting(lastGoodTime_)) +
                       " after the change suggested below");
         } catch (...) {
         }
@@ -1355,6 +1359,32 @@ void SemiImplicitSolver<D>::run() {
         throw;
     }
     reportRun(seconds(wall0, Clock::now()), startSteps, stopReason.empty() ? "endTime" : "stopped");
+}
+
+// A phase that lost volume: Eq. (10)'s number-density part takes back, at gamma a step, the compaction that the
+// divergence part lets through, which grows with g dt^2 / l0 (README, gamma: the templates run 0.01 at up to about
+// 4e-3). A closed box of liquid at rest at deltaT 1e-2 and l0 = 0.01 (0.1) compacted by 12 % in 0.2 s.
+template <int D>
+std::string SemiImplicitSolver<D>::compactionAdvice(double largestDt) const {
+    const double g = std::sqrt(dot(gravity_, gravity_));
+    if (!(g > 0) || !(largestDt > 0)) return "";
+    const double ratio = g * largestDt * largestDt / c_.l0;
+    if (ratio <= 4e-3) return "";
+    char buf[320];
+    std::snprintf(buf, sizeof buf, "g dt^2 / l0 reached %.3g in this run (the templates run gamma = 0.01 at up to about 4e-3; "
+                  "README, gamma): a smaller deltaT in system/controlDict, or a larger gamma (a shorter densityRelaxationTime) "
+                  "in system/mpsSchemes, takes back more of the compaction; ", ratio);
+    return buf;
+}
+
+// The controlDict setting that restarts from the time directory of t: latestTime, unless the case holds later ones
+// (an earlier run's, which a start from 0 overwrites only as far as it gets).
+template <int D>
+std::string SemiImplicitSolver<D>::restartSetting(double t) const {
+    const auto times = listTimes(s_.caseDir);
+    if (times.empty() || times.back().second <= t + 1e-9 * s_.control.writeInterval) return "startFrom: latestTime";
+    return "startFrom: startTime and startTime: " + timeName(t) + " (not latestTime: the case holds later time "
+           "directories of an earlier run, to " + times.back().first + "/; that restart moves them aside)";
 }
 
 // The closing summary, in the log and in postProcessing/solverPerformance.csv (its column `end`: endTime, stopped or
@@ -1379,7 +1409,8 @@ void SemiImplicitSolver<D>::reportRun(double wall, long startSteps, const std::s
     if (monitor_) {
         for (const std::string& line : monitor_->summary()) log::info(line);
         if (end != "failed") {  // a failure's own message says what went wrong and what to change
-            for (const std::string& line : monitor_->warnings(stepAdvice())) log::warning(line);
+            for (const std::string& line : monitor_->warnings(stepAdvice(), compactionAdvice(monitor_->largestStep())))
+                log::warning(line);
             for (const std::string& line : monitor_->notes()) log::info("  note: " + line);
             for (const auto& f : functions_)
                 if (const std::string note = f.dispersalNote(); !note.empty()) log::info("  note: " + note);

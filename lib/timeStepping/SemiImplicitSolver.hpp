@@ -90,6 +90,8 @@ public:
     double stableTimeStep(std::string& limitKey) const;
     std::string stepAdvice() const;
     std::string limitAdvice() const;  // stepAdvice's part for the limit that set the step
+    std::string compactionAdvice(double largestDt) const;  // for a phase that lost volume (StabilityMonitor::warnings)
+    std::string restartSetting(double t) const;  // the startFrom that continues from the time directory of t
 
     const ParticleSet<D>& particles() const { return ps_; }
     double time() const { return time_; }

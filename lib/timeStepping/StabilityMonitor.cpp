@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "output/CsvFile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,10 +30,14 @@ StabilityMonitor::StabilityMonitor(const std::string& caseDir, const std::vector
         std::getline(in, line);
         // The rows up to the start's step, by the step column: a time printed with 8 digits may round above the
         // start time (0.45342976969 as 0.45342977), and the stop step's row would be lost.
+        long dropped = 0;
         while (std::getline(in, line)) {
             const std::size_t comma = line.find(',');
             if (comma != std::string::npos && std::strtol(line.c_str() + comma + 1, nullptr, 10) <= startStep) kept += line + '\n';
+            else dropped += !line.empty();
         }
+        in.close();
+        keepSupersededRows(file_, dropped);
     }
     out_.open(file, std::ios::trunc);
     out_ << "time,step,dt,ppe_iterations,ppe_residual,ppe_converged,max_speed,speed_bound,min_distance_l0,stranded";
@@ -66,6 +71,7 @@ void StabilityMonitor::record(const StabilityRecord& r) {
     out_.flush();
     if (!out_) throw SolverError("cannot write " + file_);
     ppeFailures_ += !r.ppeConverged;
+    largestDt_ = std::max(largestDt_, r.dt);
     if (r.maxSpeed > maxSpeed_) maxSpeed_ = r.maxSpeed, maxSpeedTime_ = r.time;
     speeds_.push_back(float(r.maxSpeed));
     minDistance_ = std::min(minDistance_, r.minDistance);
@@ -91,14 +97,15 @@ void StabilityMonitor::record(const StabilityRecord& r) {
     }
 }
 
-std::vector<std::string> StabilityMonitor::warnings(const std::string& advice) const {
+std::vector<std::string> StabilityMonitor::warnings(const std::string& advice, const std::string& compactionAdvice) const {
     std::vector<std::string> out;
     char buf[400];
     for (std::size_t k = 0; k < worstVolumeChange_.size(); ++k)
         if (std::abs(worstVolumeChange_[k]) > volumeWarning) {
             std::snprintf(buf, sizeof buf, " changed by up to %+.1f %% in this run: the particles crowded or opened up, "
                           "and the result is not to be trusted; ", 100 * worstVolumeChange_[k]);
-            out.emplace_back("the volume of phase " + phases_[k] + buf + advice);
+            out.emplace_back("the volume of phase " + phases_[k] + buf +
+                             (worstVolumeChange_[k] < 0 ? compactionAdvice : std::string()) + advice);
         }
     // A PPE that stops at maxIter leaves the velocity short of divergence-free; in a few steps it is made up, in
     // many the run is not the scheme's. (Each unconverged step is also counted in the summary.)

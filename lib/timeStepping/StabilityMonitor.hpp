@@ -37,7 +37,9 @@ public:
     // The speed is over its bound in that share of steps and, over the last fifth of the run, as high as before
     // (the flow gathers speed to the end: slow divergence). Where it exceeded the bound and fell back (an impact's
     // jets, a splash), `notes` says so instead.
-    std::vector<std::string> warnings(const std::string& advice) const;
+    // A phase that lost volume (compaction) gets `compactionAdvice` before `advice`.
+    std::vector<std::string> warnings(const std::string& advice, const std::string& compactionAdvice = "") const;
+    double largestStep() const { return largestDt_; }  // the largest dt recorded in this run
     std::vector<std::string> notes() const;
     // The last record's largest speed was within the physical bound (or there is no bound).
     bool withinBound() const { return lastWithinBound_; }
@@ -57,7 +59,7 @@ private:
     long records_ = 0, ppeFailures_ = 0, overSpeed_ = 0;
     std::vector<long> overSpeedByPhase_;  // the over-bound steps by the fastest particle's phase
     std::string overSpeedPhases() const;  // "; the fastest particle of phase air in 700 of them, water in 56"
-    double maxSpeed_ = 0, minDistance_ = 1e300, maxSpeedTime_ = 0;
+    double maxSpeed_ = 0, minDistance_ = 1e300, maxSpeedTime_ = 0, largestDt_ = 0;
     std::vector<float> speeds_;  // the largest speed of every record of this run (growing or falling back)
     bool speedStillHigh() const;  // over the bound in the last fifth of the records, and as high as before it
     int maxStranded_ = 0;

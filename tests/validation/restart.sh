@@ -11,7 +11,8 @@
 #     acceleration from step to step (the point array pressureAcceleration of particles.vtu);
 #  G  mmpsGenerate again in a case that has run, then a fresh run;
 #  H  damBreak2D (a free surface) stopped at two write times and restarted;
-#  I  A and B again with the extrapolated CG start (mpsSolution pressure.initialGuess).
+#  I  A and B again with the extrapolated CG start (mpsSolution pressure.initialGuess);
+#  J  a restart from an earlier startTime keeps what it supersedes (time directories, in-run CSV rows).
 # B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
 # and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -174,6 +175,20 @@ for stop in 0.1 0.2; do
   cmp -s "$work/H_A/0.4/particles.vtu" "$c/0.4/particles.vtu" && cmp -s "$work/H_A/postProcessing/stability.csv" "$c/postProcessing/stability.csv" \
     && echo "H (damBreak2D) restart from $stop against uninterrupted: identical" || fail "H: the restart from $stop differs"
 done
+
+# J: a restart from an earlier startTime supersedes what the run before it computed after it: the later time
+# directories are moved aside (T.superseded/), and the in-run records keep their dropped rows in NAME.csv.superseded
+cp -r "$work/A" "$work/J"
+set_entry "$work/J" startFrom startTime
+set_entry "$work/J" startTime 0.2
+set_entry "$work/J" endTime 0.3
+mmpsSolver -case "$work/J" > "$work/J/log.2" 2>&1 || fail "J: the restart from 0.2 failed: $(tail -1 "$work/J/log.2")"
+[ -f "$work/J/0.4.superseded/particles.vtu" ] || fail "J: 0.4/ was not moved aside as 0.4.superseded/"
+for f in stability.csv bubbles.csv; do
+  cmp -s "$work/A/postProcessing/$f" "$work/J/postProcessing/$f.superseded" ||
+    fail "J: postProcessing/$f.superseded is not the record of the run before the restart"
+done
+grep -q "kept stability.csv as it was in stability.csv.superseded" "$work/J/log.2" || fail "J: the log does not say where the dropped rows are"
 
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -308,6 +308,10 @@ int main(int argc, char** argv) {
             if (!out) throw InputError(file, "", 0, "cannot write the file");
         }
         fs::rename(tmp, path);
+        // A new key may be a misspelt one: the solver rejects unknown keys, but only when it reads the file.
+        if (args.has("-set") && !found)
+            std::fprintf(stderr, "mmpsDictionary: note: %s had no entry '%s'; added it (mmpsSolver -checkDictionaries "
+                                 "checks its name)\n", file.c_str(), entry.c_str());
         return 0;
     });
 }
