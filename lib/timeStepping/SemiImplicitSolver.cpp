@@ -125,6 +125,13 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                                           const RunState* restart)
     : s_(s), ps_(std::move(particles)), ppe_(s.solution), time_(startTime) {
     if (restart) restart_ = *restart, restarted_ = true, steps_ = restart->step;
+    // An earlier run's summary goes first: what ends this run writes its own (reportRun), and a run that never gets
+    // there (killed during its set-up or its steps, or failing before its first step) leaves none rather than one of
+    // another run.
+    {
+        std::error_code ec;
+        fs::remove(fs::path(s_.caseDir) / "postProcessing" / "solverPerformance.csv", ec);
+    }
     const GenerateSettings& g = s_.generate;
     box_ = latticeBox(g, s_.schemes);
     const double l0 = g.spacing;
@@ -1221,12 +1228,6 @@ struct StopSignals {
 
 template <int D>
 void SemiImplicitSolver<D>::run() {
-    // An earlier run's summary goes: what ends this run writes its own (reportRun), and a run that never gets
-    // there (killed, or failing before its first step) leaves none rather than one of another run.
-    {
-        std::error_code ec;
-        fs::remove(fs::path(s_.caseDir) / "postProcessing" / "solverPerformance.csv", ec);
-    }
     ControlSettings& ctl = s_.control;
     const auto wall0 = Clock::now();
     auto lastLog = wall0;
@@ -1409,9 +1410,10 @@ void SemiImplicitSolver<D>::reportRun(double wall, long startSteps, const std::s
     if (monitor_) {
         for (const std::string& line : monitor_->summary()) log::info(line);
         if (end != "failed") {  // a failure's own message says what went wrong and what to change
-            for (const std::string& line : monitor_->warnings(stepAdvice(), compactionAdvice(monitor_->largestStep())))
+            const bool stopped = end == "stopped";
+            for (const std::string& line : monitor_->warnings(stepAdvice(), compactionAdvice(monitor_->largestStep()), stopped))
                 log::warning(line);
-            for (const std::string& line : monitor_->notes()) log::info("  note: " + line);
+            for (const std::string& line : monitor_->notes(stopped)) log::info("  note: " + line);
             for (const auto& f : functions_)
                 if (const std::string note = f.dispersalNote(); !note.empty()) log::info("  note: " + note);
         }

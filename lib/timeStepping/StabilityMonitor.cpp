@@ -97,7 +97,8 @@ void StabilityMonitor::record(const StabilityRecord& r) {
     }
 }
 
-std::vector<std::string> StabilityMonitor::warnings(const std::string& advice, const std::string& compactionAdvice) const {
+std::vector<std::string> StabilityMonitor::warnings(const std::string& advice, const std::string& compactionAdvice,
+                                                   bool stopped) const {
     std::vector<std::string> out;
     char buf[400];
     for (std::size_t k = 0; k < worstVolumeChange_.size(); ++k)
@@ -115,7 +116,7 @@ std::vector<std::string> StabilityMonitor::warnings(const std::string& advice, c
         out.emplace_back(std::string(buf) + "raise maxIter (or loosen tolerance) in system/mpsSolution, or try solver: "
                          "CHOLMOD there (the CPU backend)");
     }
-    if (overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
+    if (!stopped && overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
         std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
                       "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);
         out.emplace_back(std::string(buf) + overSpeedPhases() +
@@ -132,8 +133,16 @@ bool StabilityMonitor::speedStillHigh() const {
     return after > speedBound_ && after >= before;
 }
 
-std::vector<std::string> StabilityMonitor::notes() const {
+std::vector<std::string> StabilityMonitor::notes(bool stopped) const {
     std::vector<std::string> out;
+    if (stopped && overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
+                      "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);
+        out.emplace_back(std::string(buf) + overSpeedPhases() + ") and was still as high when the run was stopped: "
+                         "continue it to see whether the speed falls back (an impact's jets) or keeps rising "
+                         "(postProcessing/stability.csv)");
+    }
     if (overSpeed_ > std::max(10L, records_ / 100) && !speedStillHigh()) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "the largest speed exceeded the free-fall bound %.4g m/s in %ld of %ld steps",

@@ -38,9 +38,12 @@ public:
     // (the flow gathers speed to the end: slow divergence). Where it exceeded the bound and fell back (an impact's
     // jets, a splash), `notes` says so instead.
     // A phase that lost volume (compaction) gets `compactionAdvice` before `advice`.
-    std::vector<std::string> warnings(const std::string& advice, const std::string& compactionAdvice = "") const;
+    // A run stopped by a signal or stopAt (`stopped`) may end amid an impact: a speed still over the bound is then a
+    // note, not the slow divergence's warning.
+    std::vector<std::string> warnings(const std::string& advice, const std::string& compactionAdvice = "",
+                                      bool stopped = false) const;
     double largestStep() const { return largestDt_; }  // the largest dt recorded in this run
-    std::vector<std::string> notes() const;
+    std::vector<std::string> notes(bool stopped = false) const;
     // The last record's largest speed was within the physical bound (or there is no bound).
     bool withinBound() const { return lastWithinBound_; }
     double speedBound() const { return speedBound_; }

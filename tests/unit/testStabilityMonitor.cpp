@@ -55,6 +55,19 @@ TEST_CASE("Speeds over the bound: a warning where they keep rising, a note where
     CHECK(run([](int k) { return k >= 40 ? 1.0 + 0.01 * k : 0.8; }) == std::make_pair(std::size_t(1), std::size_t(0)));
     // never over it
     CHECK(run([](int) { return 0.5; }) == std::make_pair(std::size_t(0), std::size_t(0)));
+    // over the bound and rising when a signal stopped the run: a note (it may be an impact cut short), no warning
+    {
+        StabilityMonitor monitor(dir.string(), {"water"}, 1.0, 0.0, 0);
+        for (int k = 0; k < 100; ++k) {
+            StabilityRecord r;
+            r.time = 0.01 * (k + 1), r.step = k + 1, r.dt = 0.01, r.ppeConverged = true;
+            r.maxSpeed = k >= 40 ? 1.0 + 0.01 * k : 0.8, r.minDistance = 0.8, r.phaseVolume = {1.0};
+            monitor.record(r);
+        }
+        CHECK(monitor.warnings("advice", "", true).empty());
+        REQUIRE(monitor.notes(true).size() == 1);
+        CHECK(monitor.notes(true)[0].find("still as high when the run was stopped") != std::string::npos);
+    }
     fs::remove_all(dir);
 }
 
