@@ -125,13 +125,6 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                                           const RunState* restart)
     : s_(s), ps_(std::move(particles)), ppe_(s.solution), time_(startTime) {
     if (restart) restart_ = *restart, restarted_ = true, steps_ = restart->step;
-    // An earlier run's summary goes first: what ends this run writes its own (reportRun), and a run that never gets
-    // there (killed during its set-up or its steps, or failing before its first step) leaves none rather than one of
-    // another run.
-    {
-        std::error_code ec;
-        fs::remove(fs::path(s_.caseDir) / "postProcessing" / "solverPerformance.csv", ec);
-    }
     const GenerateSettings& g = s_.generate;
     box_ = latticeBox(g, s_.schemes);
     const double l0 = g.spacing;
@@ -1019,14 +1012,8 @@ void SemiImplicitSolver<D>::writeState(const std::string& dir, const ParticleSet
 }
 
 template <int D>
-void SemiImplicitSolver<D>::write() const {
-    ScopedTimer t(timers_.output);
-    const fs::path dir = fs::path(s_.caseDir) / timeName(time_);
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw SolverError("cannot create '" + dir.string() + "': " + ec.message() + "; earlier results are intact");
-    writeRunState(dir.string(), runState(time_, steps_));
-    std::vector<double> surface(ps_.size(), 0.0);
+ExtraFields SemiImplicitSolver<D>::stepFields(std::vector<double>& surface) const {
+    surface.assign(ps_.size(), 0.0);
     for (std::size_t i = 0; i < surface_.size() && i < ps_.size(); ++i) surface[i] = surface_[i];
     ExtraFields extra;
     if (n_.size() == ps_.size()) extra["numberDensity"] = &n_;
@@ -1035,6 +1022,19 @@ void SemiImplicitSolver<D>::write() const {
     for (const std::string& f : s_.control.writeFields) densityRequested = densityRequested || f == "density";
     if ((models_.densitySmoothing || densityRequested) && rho_.size() == ps_.size()) extra["density"] = &rho_;
     if (models_.surfaceTension && curvature_.kappa.size() == ps_.size()) extra["curvature"] = &curvature_.kappa;
+    return extra;
+}
+
+template <int D>
+void SemiImplicitSolver<D>::write() const {
+    ScopedTimer t(timers_.output);
+    const fs::path dir = fs::path(s_.caseDir) / timeName(time_);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw SolverError("cannot create '" + dir.string() + "': " + ec.message() + "; earlier results are intact");
+    writeRunState(dir.string(), runState(time_, steps_));
+    std::vector<double> surface;
+    ExtraFields extra = stepFields(surface);
     std::vector<std::vector<double>> vorticity;
     for (const std::string& f : s_.control.writeFields)
         if (f == "vorticity") {
@@ -1228,6 +1228,13 @@ struct StopSignals {
 
 template <int D>
 void SemiImplicitSolver<D>::run() {
+    // An earlier run's summary goes: what ends this run writes its own (reportRun), and a run that never gets
+    // there (killed, or failing before its first step) leaves none rather than one of another run. Not before: a
+    // run that fails its input checks in the set-up changes nothing in the case.
+    {
+        std::error_code ec;
+        fs::remove(fs::path(s_.caseDir) / "postProcessing" / "solverPerformance.csv", ec);
+    }
     ControlSettings& ctl = s_.control;
     const auto wall0 = Clock::now();
     auto lastLog = wall0;
@@ -1341,7 +1348,10 @@ void SemiImplicitSolver<D>::run() {
             if (lastGood_.size() > 0 && std::abs(lastGoodTime_ - lastWritten) > writeEps()) writeState(good, lastGood_, lastGoodTime_, lastGoodStep_);
             writePvd(s_.caseDir);
             fs::create_directories(failed);
-            writeParticles<D>((fs::path(failed) / "particles.vtu").string(), ps_, attempted);
+            // The failing step's own fields, to see what went wrong (the host's; the device keeps its own)
+            std::vector<double> surface;
+            writeParticles<D>((fs::path(failed) / "particles.vtu").string(), ps_, attempted,
+                              device_ ? ExtraFields{} : stepFields(surface));
             const bool earlier = lastGoodTime_ < lastWritten - writeEps();  // later writes were already past the bound
             log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) +
                       ", the last with the largest speed within its physical bound), the failing state " + failed +

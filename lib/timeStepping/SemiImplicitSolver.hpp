@@ -18,6 +18,7 @@
 #include "pressure/PressurePoisson.hpp"
 #include "models/ImplicitViscosity.hpp"
 #include "timeStepping/StabilityMonitor.hpp"
+#include "output/ParticleIO.hpp"
 #include "output/RunState.hpp"
 
 #include <filesystem>
@@ -90,6 +91,9 @@ public:
     double stableTimeStep(std::string& limitKey) const;
     std::string stepAdvice() const;
     std::string limitAdvice() const;  // stepAdvice's part for the limit that set the step
+    // The point arrays of the last step's passes (number density, free surface, density, curvature) where the scene
+    // has them, for a time directory or a failing state; `surface` holds the free-surface flags as numbers.
+    ExtraFields stepFields(std::vector<double>& surface) const;
     std::string compactionAdvice(double largestDt) const;  // for a phase that lost volume (StabilityMonitor::warnings)
     std::string restartSetting(double t) const;  // the startFrom that continues from the time directory of t
 
