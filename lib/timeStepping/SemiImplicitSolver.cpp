@@ -698,10 +698,24 @@ template <int D>
 std::string SemiImplicitSolver<D>::limitAdvice() const {
     const std::string key = goodDtLimit_;
     if (key == "deltaT") {
+        // A deltaT far below the gravity step (g dt^2 / 2 = maxCourant l0) is no stability limit any more: there a
+        // smaller one is the likelier cause (damBreak2D at a/20 diverged in its first step at deltaT 1e-9).
+        const double g = std::sqrt(norm2(gravity_));
+        const double gravityStep = g > 0 ? std::sqrt(2.0 * s_.control.maxCourant * c_.l0 / g) : 0.0;
+        const bool densityPart = s_.schemes.gamma > 0 || s_.schemes.densityRelaxationTime > 0;
+        if (densityPart && gravityStep > 0 && s_.control.deltaT < 0.01 * gravityStep) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "deltaT (%.3g s) is already %.3g times below the gravity step sqrt(2 maxCourant "
+                          "l0 / g) = %.3g s, so a smaller one will not help: ", s_.control.deltaT,
+                          gravityStep / s_.control.deltaT, gravityStep);
+            return std::string(buf) + "the number-density part of the PPE source, which acts once per step, is the "
+                   "likelier cause; take a larger deltaT in system/controlDict, or lower gamma or lengthen "
+                   "densityRelaxationTime in system/mpsSchemes";
+        }
         std::string advice = "reduce deltaT in system/controlDict (it set the time step from the last good state)";
         // Below the stability limits a smaller step is not always calmer: the number-density part of Eq. (10)
         // acts once per step, and a still tank moves more as dt shrinks (doc/validation.md, "The time step").
-        if (s_.schemes.gamma > 0 || s_.schemes.densityRelaxationTime > 0)
+        if (densityPart)
             advice += "; if a smaller deltaT makes it worse, the number-density part of the PPE source is the likelier "
                       "cause: lower gamma or lengthen densityRelaxationTime in system/mpsSchemes";
         return advice;
