@@ -186,6 +186,16 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
                 rhoMin = rhoMax > 0 ? std::min(rhoMin, r) : r, rhoMax = std::max(rhoMax, r);
             }
         models_.localWallDensity = s_.schemes.wallDensity == "local" && rhoMax > rhoMin;
+        // The free-surface criterion reads every phase alike: a light phase enclosed by a heavier one spreads where
+        // it should hold the enclosure's pressure and reads as free surface (p = 0). A user's bubble 0.4 R under a
+        // free surface (Hysing case 2's, no air above) diverged so at t = 0.71-0.74 in every variant tried.
+        if (models_.freeSurface && rhoMax > 10.0 * rhoMin) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "a phase %.3g times lighter than another beside a free surface: ", rhoMax / rhoMin);
+            log::warning(std::string(buf) + "a bubble of it under the surface can read as free surface (p = 0) inside, "
+                         "which made such runs diverge (README, \"Scenes no template covers\"); where the light phase is "
+                         "a gas, give it the space above the liquid as well, in a box its particles fill");
+        }
     }
 
     // Surface tension: only between phases that are both present, with sigma > 0.
