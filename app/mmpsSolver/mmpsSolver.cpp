@@ -59,7 +59,7 @@ void setAsideLaterTimes(const CaseSettings& s, const std::string& startName, dou
     for (const auto& [name, t] : listTimes(s.caseDir))
         if (t > startTime * (1 + 1e-12) + 1e-300 && name != startName) later.push_back(name);
     if (later.empty()) return;
-    const std::string range = later.front() + (later.size() > 1 ? " ... " + later.back() : "");
+    const std::string range = timeRangeText(later);
     if (s.control.startFrom != "startTime") {
         log::warning(std::to_string(later.size()) + " time directories after the start time (" + range + ") are from an "
                      "earlier run: they stay in particles.pvd until this run writes the same times (cleanCase removes them)");

@@ -472,6 +472,11 @@ std::vector<std::pair<std::string, double>> selectTimes(const std::string& caseD
     return chosen;
 }
 
+std::string timeRangeText(const std::vector<std::string>& names) {
+    if (names.empty()) return "";
+    return names.front() + (names.size() > 1 ? " ... " + names.back() : "");
+}
+
 void writePvd(const std::string& dir, const std::string& file) {
     const std::string pvd = (fs::path(dir) / (fs::path(file).stem().string() + ".pvd")).string();
     const std::string tmp = pvd + ".tmp";

@@ -30,6 +30,9 @@ void writePvd(const std::string& dir, const std::string& file = "particles.vtu")
 // The time directories of dir that hold `file` (a case's written times), sorted by time (name, value).
 std::vector<std::pair<std::string, double>> listTimes(const std::string& dir, const std::string& file = "particles.vtu");
 
+// Time directory names for a message: "0.05 ... 1" for several (first and last), the name for one.
+std::string timeRangeText(const std::vector<std::string>& names);
+
 // The times a post-processing app works on, from its -time option: "" (all), "latestTime", a comma list
 // ("0,0.5,1") or a range "a:b" (either end may be left out). No match is an InputError naming the option.
 std::vector<std::pair<std::string, double>> selectTimes(const std::string& caseDir, const std::string& spec);

@@ -710,8 +710,7 @@ std::string SemiImplicitSolver<D>::limitAdvice() const {
     if (key == "deltaT") {
         // A deltaT far below the gravity step (g dt^2 / 2 = maxCourant l0) is no stability limit any more: there a
         // smaller one is the likelier cause (damBreak2D at a/20 diverged in its first step at deltaT 1e-9).
-        const double g = std::sqrt(norm2(gravity_));
-        const double gravityStep = g > 0 ? std::sqrt(2.0 * s_.control.maxCourant * c_.l0 / g) : 0.0;
+        const double gravityStep = gravityTimeStep();
         const bool densityPart = s_.schemes.gamma > 0 || s_.schemes.densityRelaxationTime > 0;
         if (densityPart && gravityStep > 0 && s_.control.deltaT < 0.01 * gravityStep) {
             char buf[160];
@@ -754,6 +753,13 @@ void SemiImplicitSolver<D>::buildGrid(const char* stage) {
                           "); " + stepAdvice());
 }
 
+// A particle at rest accelerated by g moves g dt^2 / 2: the step that keeps that at maxCourant l0 (0 without gravity).
+template <int D>
+double SemiImplicitSolver<D>::gravityTimeStep() const {
+    const double g = norm(gravity_);
+    return g > 0 ? std::sqrt(2.0 * s_.control.maxCourant * c_.l0 / g) : 0.0;
+}
+
 template <int D>
 double SemiImplicitSolver<D>::stableTimeStep(std::string& limitKey) const {
     const int n = int(ps_.size());
@@ -767,9 +773,7 @@ double SemiImplicitSolver<D>::stableTimeStep(std::string& limitKey) const {
     if (umax > 0) limit(s_.control.maxCourant * l0 / umax, "maxCourant");
     if (models_.viscosity && !implicitViscosity_ && maxKinematicViscosity_ > 0)
         limit(s_.control.maxDiffusion * l0 * l0 / maxKinematicViscosity_, "maxDiffusion");
-    // A particle at rest accelerated by g moves g dt^2 / 2: keep that below maxCourant l0 as well.
-    double g = std::sqrt(norm2(gravity_));
-    if (g > 0) limit(std::sqrt(2.0 * s_.control.maxCourant * l0 / g), "maxCourant");
+    if (const double gravityStep = gravityTimeStep(); gravityStep > 0) limit(gravityStep, "maxCourant");
     if (capillaryTimeStep_ > 0) limit(s_.control.maxCapillary * capillaryTimeStep_, "maxCapillary");
     return dt;
 }
@@ -1401,7 +1405,7 @@ void SemiImplicitSolver<D>::run() {
 // 4e-3). A closed box of liquid at rest at deltaT 1e-2 and l0 = 0.01 (0.1) compacted by 12 % in 0.2 s.
 template <int D>
 std::string SemiImplicitSolver<D>::compactionAdvice(double largestDt) const {
-    const double g = std::sqrt(dot(gravity_, gravity_));
+    const double g = norm(gravity_);
     if (!(g > 0) || !(largestDt > 0)) return "";
     const double ratio = g * largestDt * largestDt / c_.l0;
     if (ratio <= 4e-3) return "";

@@ -90,7 +90,8 @@ public:
     // The step's limit, and in limitKey the controlDict key of the limit that set it (stepAdvice).
     double stableTimeStep(std::string& limitKey) const;
     std::string stepAdvice() const;
-    std::string limitAdvice() const;  // stepAdvice's part for the limit that set the step
+    std::string limitAdvice() const;
+    double gravityTimeStep() const;  // the Courant limit of a particle starting from rest under g (0 without gravity)  // stepAdvice's part for the limit that set the step
     // The point arrays of the last step's passes (number density, free surface, density, curvature) where the scene
     // has them, for a time directory or a failing state; `surface` holds the free-surface flags as numbers.
     ExtraFields stepFields(std::vector<double>& surface) const;

@@ -116,13 +116,19 @@ std::vector<std::string> StabilityMonitor::warnings(const std::string& advice, c
         out.emplace_back(std::string(buf) + "raise maxIter (or loosen tolerance) in system/mpsSolution, or try solver: "
                          "CHOLMOD there (the CPU backend)");
     }
-    if (!stopped && overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
-        std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
-                      "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);
-        out.emplace_back(std::string(buf) + overSpeedPhases() +
-                         ") and was as high over the last fifth of the run: the flow may be diverging slowly; " + advice);
-    }
+    if (!stopped && overSpeedOften() && speedStillHigh())
+        out.emplace_back(overSpeedText() + ") and was as high over the last fifth of the run: the flow may be diverging "
+                         "slowly; " + advice);
     return out;
+}
+
+bool StabilityMonitor::overSpeedOften() const { return overSpeed_ > std::max(10L, records_ / 100); }
+
+std::string StabilityMonitor::overSpeedText() const {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
+                  "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);
+    return buf + overSpeedPhases();
 }
 
 bool StabilityMonitor::speedStillHigh() const {
@@ -135,15 +141,10 @@ bool StabilityMonitor::speedStillHigh() const {
 
 std::vector<std::string> StabilityMonitor::notes(bool stopped) const {
     std::vector<std::string> out;
-    if (stopped && overSpeed_ > std::max(10L, records_ / 100) && speedStillHigh()) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "the largest speed exceeded the physical bound %.4g m/s in %ld of %ld steps (up to "
-                      "%.4g m/s", speedBound_, overSpeed_, records_, maxSpeed_);
-        out.emplace_back(std::string(buf) + overSpeedPhases() + ") and was still as high when the run was stopped: "
-                         "continue it to see whether the speed falls back (an impact's jets) or keeps rising "
-                         "(postProcessing/stability.csv)");
-    }
-    if (overSpeed_ > std::max(10L, records_ / 100) && !speedStillHigh()) {
+    if (stopped && overSpeedOften() && speedStillHigh())
+        out.emplace_back(overSpeedText() + ") and was still as high when the run was stopped: continue it to see whether "
+                         "the speed falls back (an impact's jets) or keeps rising (postProcessing/stability.csv)");
+    if (overSpeedOften() && !speedStillHigh()) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "the largest speed exceeded the free-fall bound %.4g m/s in %ld of %ld steps",
                       speedBound_, overSpeed_, records_);

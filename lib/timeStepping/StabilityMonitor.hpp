@@ -65,6 +65,8 @@ private:
     double maxSpeed_ = 0, minDistance_ = 1e300, maxSpeedTime_ = 0, largestDt_ = 0;
     std::vector<float> speeds_;  // the largest speed of every record of this run (growing or falling back)
     bool speedStillHigh() const;  // over the bound in the last fifth of the records, and as high as before it
+    bool overSpeedOften() const;  // over the bound in more than 1 % of the steps (and 10)
+    std::string overSpeedText() const;  // "the largest speed exceeded ... (up to X m/s; the fastest particle of ..." 
     int maxStranded_ = 0;
     bool warnedSpeed_ = false, warnedVolume_ = false, lastWithinBound_ = true;
 };

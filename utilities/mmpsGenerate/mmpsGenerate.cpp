@@ -44,7 +44,7 @@ int generate(const std::string& caseDir, const GenerateSettings& g, const Scheme
         if (t > 0) later.push_back(name);
     if (!later.empty())
         log::warning(std::to_string(later.size()) + " later time director" + (later.size() > 1 ? "ies (" : "y (") +
-                     later.front() + (later.size() > 1 ? " ... " + later.back() : "") + ") of case '" + caseDir +
+                     timeRangeText(later) + ") of case '" + caseDir +
                      "' are from a run of the particles replaced now: particles.pvd still lists them and startFrom "
                      "latestTime would restart from them; remove them (Allclean, or cleanCase in an Allrun) before "
                      "a run from 0");
