@@ -90,9 +90,13 @@ int solve(const CaseSettings& s) {
     ParticleSet<D> ps = readParticles<D>((startDir / "particles.vtu").string());
     checkParticlesMatchCase<D>(ps, s.generate, s.schemes, s.physics, startName + "/particles.vtu");
     RunState state;
-    const bool restart = readRunState(startDir.string(), state);
+    const bool haveState = readRunState(startDir.string(), state);
+    // A state of step 0 is a first start's own (the start directory it wrote with restState: equilibrium): no
+    // step has been taken from it, so running again is a first start, which recomputes what the dictionaries
+    // set (rest pressure, sound speeds, the functions' references) rather than keeping the earlier run's.
+    const bool restart = haveState && state.step > 0;
     // The exact time of the state (a directory name keeps 6 digits: 0.1576 for 0.15760000123).
-    const double startTime = restart ? state.time : nameTime;
+    const double startTime = haveState ? state.time : nameTime;
     if (startTime >= s.control.endTime - 1e-9 * s.control.writeInterval) {
         log::info("  start time " + startName + " is already at endTime " + timeName(s.control.endTime) +
                   ": nothing to run (raise endTime in system/controlDict to go on)");

@@ -34,8 +34,14 @@ MMPS_HD void forEachViscousPair(int i, const ParticleView<D>& p, const MpsConsta
     const Vec<D> xi = p.position[i];
     // Per axis, the walls within re: the lower (0), the upper (1), or both where the box is less than 2 re across
     // (each image must be there for the pairs to be mutual, which the implicit system's symmetry needs).
+    // Only particles on the fluid side of a plane pair with images across it, on both sides of the pair: a particle
+    // that has crossed a plane (collision pushes it back) would otherwise find images that its partners do not
+    // find of it, and the implicit system would lose its symmetry.
+    auto beyond = [&](const Vec<D>& x, int k, int side) { return side == 0 ? x[k] < walls.lower[k] : x[k] > walls.upper[k]; };
     bool nearWall[D][2];
-    for (int k = 0; k < D; ++k) nearWall[k][0] = xi[k] - walls.lower[k] < re, nearWall[k][1] = walls.upper[k] - xi[k] < re;
+    for (int k = 0; k < D; ++k)
+        nearWall[k][0] = xi[k] - walls.lower[k] < re && !beyond(xi, k, 0),
+        nearWall[k][1] = walls.upper[k] - xi[k] < re && !beyond(xi, k, 1);
     // Every combination of one image per axis (-1: none, 0: across the lower wall, 1: across the upper one); the
     // all-none one is the real neighbours, the others their mirrors. With one wall near per axis they come in the
     // order of the subsets of those walls (the sums' order, so the results, as before thin boxes were handled).
@@ -45,12 +51,14 @@ MMPS_HD void forEachViscousPair(int i, const ParticleView<D>& p, const MpsConsta
         bool valid = true;
         Vec<D> xm = xi;
         double sign[D];
-        for (int k = 0; k < D; ++k) sign[k] = 1.0;
+        int across[D];  // per axis the plane of this image (-1: none, 0 lower, 1 upper)
+        for (int k = 0; k < D; ++k) sign[k] = 1.0, across[k] = -1;
         int rest = code;
         bool real = true;
         for (int k = 0; k < D && valid; ++k) {
             const int side = rest % 3 - 1;
             rest /= 3;
+            across[k] = side;
             if (side < 0) continue;
             real = false;
             if (!nearWall[k][side]) { valid = false; break; }
@@ -62,6 +70,9 @@ MMPS_HD void forEachViscousPair(int i, const ParticleView<D>& p, const MpsConsta
         if (!valid) continue;
         auto pair = [&](int j, const Vec<D>&, double r) {
             if (p.kind[j] != fluidKind || (real && j == i)) return;
+            if (!real)
+                for (int k = 0; k < D; ++k)
+                    if (across[k] >= 0 && beyond(p.position[j], k, across[k])) return;
             f(j, sign, scale * interparticleViscosity(p.mu[i], p.mu[j], mean) * kernelWeight(r, re));
         };
         if (real) p.forEachNeighbour(i, re, pair);  // the real neighbours: the neighbour list where there is one

@@ -32,11 +32,26 @@ namespace fs = std::filesystem;
 
 namespace mmps {
 
-std::string timeName(double t) {
+namespace {
+int timeDigits = 6;
+} // namespace
+
+std::string timeName(double t, int digits) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", t);
+    std::snprintf(buf, sizeof buf, "%.*g", digits, t);
     return buf;
 }
+
+std::string timeName(double t) { return timeName(t, timeDigits); }
+
+int timePrecision(double endTime, double writeInterval) {
+    int digits = 6;
+    if (writeInterval > 0 && endTime > writeInterval)
+        while (digits < 15 && timeName(endTime, digits) == timeName(endTime - writeInterval, digits)) ++digits;
+    return digits;
+}
+
+void setTimePrecision(int digits) { timeDigits = digits; }
 
 namespace {
 

@@ -9,8 +9,15 @@
 
 namespace mmps {
 
-// OpenFOAM-like time directory name: 0, 0.05, 1.25, 1e-05.
+// OpenFOAM-like time directory name: 0, 0.05, 1.25, 1e-05, with the digits of setTimePrecision (6 unless a run
+// needs more), or with the digits given.
 std::string timeName(double t);
+std::string timeName(double t, int digits);
+// The significant digits (6 at least) that give the last two write times before endTime different names, so that
+// no write overwrites the one before (writeInterval 1e-5 at t = 100 needs 7); as OpenFOAM raises its timePrecision.
+int timePrecision(double endTime, double writeInterval);
+// The digits of timeName(t) from now on (the solver's, at its start and after a controlDict edit).
+void setTimePrecision(int digits);
 
 // Optional extra point arrays (e.g. numberDensity, freeSurface) written beside the contract's fields.
 using ExtraFields = std::map<std::string, const std::vector<double>*>;

@@ -44,6 +44,7 @@ void writeRunState(const std::string& timeDir, const RunState& s) {
         out << '\n';
         for (const FunctionState& f : s.functions) {
             out << "  " << f.name << ":\n    nextTime: " << exact(f.nextTime) << "\n    reference: " << exact(f.reference)
+                << "\n    haveReference: " << (f.haveReference ? "true" : "false")
                 << "\n    nextLabel: " << f.tracker.nextLabel
                 << "\n    bubbles:" << (f.tracker.labels.empty() ? " []" : "") << '\n';
             for (std::size_t b = 0; b < f.tracker.labels.size(); ++b) {
@@ -76,6 +77,8 @@ bool readRunState(const std::string& timeDir, RunState& s) {
             f.name = kv.first.as<std::string>();
             f.nextTime = kv.second["nextTime"].as<double>();
             if (kv.second["reference"]) f.reference = kv.second["reference"].as<double>();
+            // files before 2026-12-22 wrote no flag: a reference of 0 there was one not yet taken
+            f.haveReference = kv.second["haveReference"] ? kv.second["haveReference"].as<bool>() : f.reference != 0;
             f.tracker.nextLabel = kv.second["nextLabel"].as<int>();
             for (const auto& b : kv.second["bubbles"]) {
                 f.tracker.labels.push_back(b["label"].as<int>());

@@ -20,6 +20,7 @@ struct FunctionState {
     double nextTime = 0;  // the function object's next evaluation
     TrackerState tracker;
     double reference = 0; // energy: E_0 of Eq. (27), the mechanical energy at the run's first time
+    bool haveReference = false; // ... once the function has been evaluated
 };
 
 struct RunState {

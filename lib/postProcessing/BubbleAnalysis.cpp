@@ -413,11 +413,19 @@ vtkSmartPointer<vtkPolyData> mergedInterfaces(const std::vector<Bubble<D>>& bubb
 template <int D>
 void writeInterfaces(const std::string& path, const std::vector<Bubble<D>>& bubbles) {
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+    // under a temporary name, then renamed, as particles.vtu: a run killed while writing leaves no truncated file
+    const std::string tmp = path + ".tmp";
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(path.c_str());
+    writer->SetFileName(tmp.c_str());
     writer->SetInputData(mergedInterfaces(bubbles));
     writer->SetDataModeToBinary();
-    if (!writer->Write()) throw SolverError("cannot write " + path);
+    std::error_code ec;
+    if (!writer->Write()) {
+        std::filesystem::remove(tmp, ec);
+        throw SolverError("cannot write " + path + " (disk full or directory not writable?)");
+    }
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw SolverError("cannot move '" + tmp + "' to '" + path + "': " + ec.message());
     // the time series <folder>/interface.pvd for ParaView, beside <folder>/<time>/interface.vtp
     const std::filesystem::path p(path);
     writePvd(p.parent_path().parent_path().string(), p.filename().string());

@@ -73,7 +73,7 @@ InRunFunction<D>::InRunFunction(const FunctionObject& f, const CaseSettings& s, 
     settings_.linkDistance = f.linkDistance;
     settings_.smoothingRadius = f.smoothingRadius;
     next_ = restart ? restart->nextTime : startTime;
-    if (restart) tracker_.restore(restart->tracker), energyReference_ = restart->reference, haveReference_ = true;
+    if (restart) tracker_.restore(restart->tracker), energyReference_ = restart->reference, haveReference_ = restart->haveReference;
     const char* header = f.type == "energy" ? energyCsvHeader() : f.type == "pressureJump" ? pressureJumpCsvHeader()
                                                                                            : bubblesCsvHeader();
     // A restart keeps the rows before its next evaluation and continues the file.

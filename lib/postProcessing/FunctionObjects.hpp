@@ -27,7 +27,7 @@ public:
     // stopAt, an endTime between write times), leaving the CSV and the bubble ids' tracking as they are.
     void writeInterfaceAt(const ParticleSet<D>& ps, double time) const;
     // What a restart needs to continue the same rows and bubble ids.
-    FunctionState state() const { return {f_.name, next_, tracker_.state(), energyReference_}; }
+    FunctionState state() const { return {f_.name, next_, tracker_.state(), energyReference_, haveReference_}; }
     // For the run's closing lines: a bubbles function whose phase ended with more than 5 % of its particles in
     // pieces of 1-3 particles (too small for a contour), more than at its first evaluation: the phase is dispersing
     // below the particle scale, and the volumes of the stability record (of particles) do not show it. Empty otherwise.

@@ -3,9 +3,11 @@
 #include "caseIO/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "output/ParticleIO.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <unistd.h>
 
@@ -203,16 +205,13 @@ void checkParticlesMatchCase(const ParticleSet<D>& ps, const GenerateSettings& g
             throw InputError(file, "domain", 0, "the particles were generated in the domain " + listText(have.domainMin) +
                                                     " to " + listText(have.domainMax) + ", but system/generateDict has " +
                                                     listText(want.domainMin) + " to " + listText(want.domainMax) + again);
-        if (have.phases != want.phases)
-            throw InputError(file, "phaseNames", 0, "the particles were generated with the phases " + listText(have.phases) +
-                                                        " (a particle's phase is its index there), but constant/physicalProperties "
-                                                        "has " + listText(want.phases) + again);
         if (have.wallLayers < want.wallLayers)
             throw InputError(file, "wallLayers", 0, "the particles have " + std::to_string(have.wallLayers) +
                                                         " wall layers, but system/mpsSchemes reGradient " +
                                                         formatNumber(s.reGradient) + " needs " + std::to_string(want.wallLayers) +
                                                         " for a full number density at the walls" + again);
     }
+    checkParticlePhases(ps, phys, file);
     // The neighbour grid's extent: the box, its wall layers and one spacing of margin (SemiImplicitSolver).
     const double margin = (box.wallLayers + 1) * g.spacing;
     for (std::size_t i = 0; i < ps.size(); ++i)
@@ -228,6 +227,33 @@ void checkParticlesMatchCase(const ParticleSet<D>& ps, const GenerateSettings& g
             }
 }
 
+template <int D>
+void checkParticlePhases(const ParticleSet<D>& ps, const PhysicalProperties& phys, const std::string& file) {
+    std::vector<std::string> names;
+    for (const Phase& p : phys.phases) names.push_back(p.name);
+    const std::string again = "; run mmpsGenerate again (it replaces 0/), or set the dictionary back";
+    if (ps.generated.spacing > 0 && ps.generated.phases != names)
+        throw InputError(file, "phaseNames", 0, "the particles were generated with the phases " + listText(ps.generated.phases) +
+                                                    " (a particle's phase is its index there), but constant/physicalProperties "
+                                                    "has " + listText(names) + again);
+    for (std::size_t i = 0; i < ps.size(); ++i)
+        if (ps.kind[i] == fluidKind && (ps.phase[i] < 0 || ps.phase[i] >= int(names.size())))
+            throw InputError(file, "phase", 0, "fluid particle id " + std::to_string(ps.id[i]) + " has phase " +
+                                                   std::to_string(ps.phase[i]) + ", but constant/physicalProperties lists " +
+                                                   std::to_string(names.size()) + " phases " + listText(names) + again);
+}
+
+template <int D>
+ParticleSet<D> readCaseParticles(const std::string& caseDir, const std::string& timeDir, const PhysicalProperties& phys) {
+    ParticleSet<D> ps = readParticles<D>((std::filesystem::path(caseDir) / timeDir / "particles.vtu").string());
+    checkParticlePhases(ps, phys, timeDir + "/particles.vtu");
+    return ps;
+}
+
+template ParticleSet<2> readCaseParticles<2>(const std::string&, const std::string&, const PhysicalProperties&);
+template ParticleSet<3> readCaseParticles<3>(const std::string&, const std::string&, const PhysicalProperties&);
+template void checkParticlePhases<2>(const ParticleSet<2>&, const PhysicalProperties&, const std::string&);
+template void checkParticlePhases<3>(const ParticleSet<3>&, const PhysicalProperties&, const std::string&);
 template void checkParticlesMatchCase<2>(const ParticleSet<2>&, const GenerateSettings&, const SchemeSettings&,
                                          const PhysicalProperties&, const std::string&);
 template void checkParticlesMatchCase<3>(const ParticleSet<3>&, const GenerateSettings&, const SchemeSettings&,

@@ -48,4 +48,14 @@ template <int D>
 void checkParticlesMatchCase(const ParticleSet<D>& ps, const GenerateSettings& g, const SchemeSettings& s,
                              const PhysicalProperties& phys, const std::string& file);
 
+// The part of that check the post-processing utilities need (they read no mpsSchemes): the phase list the
+// particles were generated with against constant/physicalProperties, and every fluid particle's phase index within
+// it. A particle's phase indexes the phase list, so a removed or reordered phase would otherwise be read out of
+// bounds or as another phase.
+template <int D>
+void checkParticlePhases(const ParticleSet<D>& ps, const PhysicalProperties& phys, const std::string& file);
+// The post-processing utilities' read of a time directory: caseDir/timeDir/particles.vtu, phases checked as above.
+template <int D>
+ParticleSet<D> readCaseParticles(const std::string& caseDir, const std::string& timeDir, const PhysicalProperties& phys);
+
 } // namespace mmps

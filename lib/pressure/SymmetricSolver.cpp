@@ -2,6 +2,8 @@
 
 #include "pressure/ZeroFillIncompleteCholesky.hpp"
 
+#include "core/Error.hpp"
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 
@@ -60,8 +62,14 @@ SolveResult SymmetricSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x)
     }
     withMethod([&](auto& method) {
         if constexpr (std::is_same_v<std::decay_t<decltype(method)>, Methods::Cholmod>) {
-            res.converged = factorised_;
-            if (factorised_) x = method.solve(b), res.iterations = 1;
+            // A failed Cholesky factorisation is no convergence matter (more iterations would not help): the
+            // matrix is not positive definite, which the state of the step has made it.
+            if (!factorised_)
+                throw SolverError("CHOLMOD could not factorise the matrix of a symmetric solve (PPE or implicit viscosity): "
+                                  "it is not positive definite in this state (system/mpsSolution solver: CHOLMOD); "
+                                  "solver: CG, which reports its residual, tells more, and a smaller deltaT in "
+                                  "system/controlDict may avoid the state");
+            x = method.solve(b), res.iterations = 1;
         } else {
             method.setTolerance(settings_.tolerance);
             method.setMaxIterations(settings_.maxIter);

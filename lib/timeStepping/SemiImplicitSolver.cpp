@@ -1,6 +1,7 @@
 #include "timeStepping/SemiImplicitSolver.hpp"
 
 #include "backends/CpuLauncher.hpp"
+#include "caseIO/Dictionary.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "models/DensitySmoothing.hpp"
@@ -124,6 +125,11 @@ template <int D>
 SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> particles, double startTime,
                                           const RunState* restart)
     : s_(s), ps_(std::move(particles)), ppe_(s.solution), time_(startTime) {
+    // writeNow is a request to a running solver; at the start it is the one left from stopping an earlier run, and
+    // would stop this one before its first step.
+    if (s_.control.stopAt == "writeNow")
+        throw InputError("system/controlDict", "stopAt", 0, "is writeNow, which stops a run at once (left from stopping "
+                                                            "the run before?); set stopAt: endTime to run");
     if (restart) restart_ = *restart, restarted_ = true, steps_ = restart->step;
     const GenerateSettings& g = s_.generate;
     box_ = latticeBox(g, s_.schemes);
@@ -275,6 +281,14 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
             const double r = radius / l0;
             return D == 2 ? pi * r * r : 4.0 / 3.0 * pi * r * r * r;
         };
+        // The PPE's (and the implicit viscous step's) matrix has Eigen's int indices: its nonzeros, about the
+        // lattice's neighbours within reLaplacian per row (half again for compressed regions), must stay below 2^31.
+        const double entries = 1.5 * (lattice(c_.reL) + 1) * double(ps_.size() - ps_.count(dummyKind));
+        if (entries > double(std::numeric_limits<int>::max()))
+            throw InputError("system/generateDict", "spacing", 0,
+                             "the pressure equation's matrix would hold about " + formatNumber(entries) + " entries at "
+                             "this spacing and reLaplacian " + formatNumber(s_.schemes.reLaplacian) + " (system/mpsSchemes), "
+                             "over the 2^31 its 32-bit indices allow; take a coarser spacing or a smaller reLaplacian");
         const double perParticle = 1.2 * (lattice(listRadius_) + lattice(listInnerRadius_));
         useList_ = 2.0 * perParticle * double(ps_.size()) * sizeof(int) < double(1 << 30);
         if (!useList_)
@@ -537,7 +551,8 @@ void SemiImplicitSolver<D>::relaxPressure(double dt) {
     const int n = int(ps_.size());
     const double* tb = dampingTime_.data();
     cpu::forEachParticle(n, [&](int i) {
-        if (ps_.kind[i] != fluidKind || !(soundSpeed_[ps_.phase[i]] > 0)) return;
+        // free-surface particles keep their p = 0 (they are not in the PPE, whose Q they would mix with P^n)
+        if (ps_.kind[i] != fluidKind || !inSystem_[i] || !(soundSpeed_[ps_.phase[i]] > 0)) return;
         const double beta = tb[ps_.phase[i]] / dt;
         ps_.pressure[i] = (ps_.pressure[i] + beta * previousPressure_[i]) / (1.0 + beta);
     });
@@ -1031,12 +1046,12 @@ RunState SemiImplicitSolver<D>::runState(double time, long step) const {
 
 // The last good state after a failure: particles and run state only.
 template <int D>
-void SemiImplicitSolver<D>::writeState(const std::string& dir, const ParticleSet<D>& ps, double time, long step) const {
+void SemiImplicitSolver<D>::writeState(const std::string& dir, const ParticleSet<D>& ps, const RunState& state) const {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw SolverError("cannot create '" + dir + "': " + ec.message() + "; earlier results are intact");
-    writeRunState(dir, runState(time, step));
-    writeParticles<D>((fs::path(dir) / "particles.vtu").string(), ps, time);
+    writeRunState(dir, state);
+    writeParticles<D>((fs::path(dir) / "particles.vtu").string(), ps, state.time);
 }
 
 template <int D>
@@ -1308,8 +1323,20 @@ void SemiImplicitSolver<D>::run() {
             log::info("wrote the rest pressure (restState: equilibrium) to " + timeName(time_) + "/particles.vtu");
         }
         executeFunctions(true);
+        int timeDigits = 6;
+        auto checkTimeNames = [&] {  // names that tell the write times apart (OpenFOAM's timePrecision), never fewer
+            const int digits = timePrecision(ctl.endTime, ctl.writeInterval);
+            if (digits <= timeDigits) return;
+            timeDigits = digits;
+            setTimePrecision(digits);
+            log::info("time directories are named with " + std::to_string(digits) + " significant digits, so that "
+                      "writeInterval " + timeName(ctl.writeInterval) + " tells them apart up to endTime " +
+                      timeName(ctl.endTime));
+        };
+        checkTimeNames();
         while (true) {
             if (rereadControlDict()) nextWrite = nextWriteAfter(time_);
+            checkTimeNames();
             if (stopSignal) stopReason = stopSignal == SIGINT ? "SIGINT" : "SIGTERM";
             else if (ctl.stopAt == "writeNow") stopReason = "stopAt: writeNow in system/controlDict";
             if (!stopReason.empty() || time_ >= ctl.endTime - writeEps()) break;
@@ -1324,7 +1351,7 @@ void SemiImplicitSolver<D>::run() {
             if (monitor_->withinBound()) {
                 if (device_) device_->keepGood();
                 else lastGood_ = ps_;
-                lastGoodTime_ = time_, lastGoodStep_ = steps_;
+                lastGoodState_ = runState(time_, steps_);
                 goodDtLimit_ = dtLimit_;  // what set the step from it: the setting to change when things go wrong
             }
             attempted = time_ + dt;
@@ -1363,31 +1390,32 @@ void SemiImplicitSolver<D>::run() {
         }
         if (!stopReason.empty())
             log::info("\nStopped by " + stopReason + " at t = " + timeName(time_) + " (written " + timeName(time_) +
-                      "/); continue with " + restartSetting(time_) + " in system/controlDict");
+                      "/); continue with " + restartSetting(time_) +
+                      (ctl.stopAt == "writeNow" ? " and stopAt: endTime" : "") + " in system/controlDict");
     } catch (const SolverError& e) {
         // Keep what was computed: the last good state as a time directory, the failing one beside it.
-        const std::string good = (fs::path(s_.caseDir) / timeName(lastGoodTime_)).string();
+        const std::string good = (fs::path(s_.caseDir) / timeName(lastGoodState_.time)).string();
         const std::string failed = (fs::path(s_.caseDir) / (timeName(attempted) + ".failed")).string();
         try {
             if (device_) {  // the device's copy holds the fields; the generation stamp is the host's
                 syncFromDevice(), device_->downloadGood(lastGood_);
                 lastGood_.generated = ps_.generated;
             }
-            if (lastGood_.size() > 0 && std::abs(lastGoodTime_ - lastWritten) > writeEps()) writeState(good, lastGood_, lastGoodTime_, lastGoodStep_);
+            if (lastGood_.size() > 0 && std::abs(lastGoodState_.time - lastWritten) > writeEps()) writeState(good, lastGood_, lastGoodState_);
             writePvd(s_.caseDir);
             fs::create_directories(failed);
             // The failing step's own fields, to see what went wrong (the host's; the device keeps its own)
             std::vector<double> surface;
             writeParticles<D>((fs::path(failed) / "particles.vtu").string(), ps_, attempted,
                               device_ ? ExtraFields{} : stepFields(surface));
-            const bool earlier = lastGoodTime_ < lastWritten - writeEps();  // later writes were already past the bound
-            log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodTime_) +
+            const bool earlier = lastGoodState_.time < lastWritten - writeEps();  // later writes were already past the bound
+            log::info("the last good state is " + good + "/ (t = " + timeName(lastGoodState_.time) +
                       ", the last with the largest speed within its physical bound), the failing state " + failed +
                       "/; restart from the good one with " +
-                      (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodTime_) +
+                      (earlier ? "startFrom: startTime and startTime: " + timeName(lastGoodState_.time) +
                                      " (not latestTime: the time directories written after it, to " + timeName(lastWritten) +
                                      "/, are already past the bound; that restart moves them aside)"
-                               : restartSetting(lastGoodTime_)) +
+                               : restartSetting(lastGoodState_.time)) +
                       " after the change suggested below");
         } catch (...) {
         }

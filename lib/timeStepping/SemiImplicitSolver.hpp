@@ -133,7 +133,7 @@ private:
     void syncFromDevice();
     void write() const;
     RunState runState(double time, long step) const;
-    void writeState(const std::string& dir, const ParticleSet<D>& ps, double time, long step) const;
+    void writeState(const std::string& dir, const ParticleSet<D>& ps, const RunState& state) const;
     bool rereadControlDict();
     void checkSpeed(double maxSpeed);
     void executeFunctions(bool writeTime);
@@ -184,10 +184,11 @@ private:
     double pressureScale_ = 0;  // characteristicPressure() at the first start, kept by restarts
     RunState restart_;          // what the start time directory held (functions, monitor volumes)
     bool restarted_ = false;
-    // The state before the current step, written as the last good time when the step fails.
+    // The state before the current step, written as the last good time when the step fails: the particles and
+    // the run state of that time (its next write time, the functions' next evaluations and bubble ids), so that a
+    // restart from it writes and evaluates what the run would have.
     ParticleSet<D> lastGood_;
-    double lastGoodTime_ = 0;
-    long lastGoodStep_ = 0;
+    RunState lastGoodState_;
     std::filesystem::file_time_type controlDictStamp_{};
     double nextWrite_ = 0;  // the write time the steps head for (run())
     bool extrapolatedGuess_ = false;  // mpsSolution pressure.initialGuess: extrapolated (the CPU step)

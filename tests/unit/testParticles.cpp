@@ -220,6 +220,23 @@ TEST_CASE("particles.vtu records what it was generated from, and the solver's st
     PhysicalProperties renamed = s.physics;
     renamed.phases[0].name += "X";
     CHECK(message(s.generate, s.schemes, renamed).find("generated with the phases") != std::string::npos);
+    // a fluid particle whose phase is not in the list (the utilities read such a file out of bounds before)
+    {
+        ParticleSet<2> outOfList = back;
+        int fluid = 0;
+        while (outOfList.kind[fluid] != fluidKind) ++fluid;
+        outOfList.phase[fluid] = int(s.physics.phases.size());
+        std::string what;
+        try {
+            checkParticlePhases<2>(outOfList, s.physics, "0/particles.vtu");
+        } catch (const InputError& e) {
+            what = e.what();
+        }
+        CHECK(what.find("has phase " + std::to_string(s.physics.phases.size())) != std::string::npos);
+        CHECK(what.find("0/particles.vtu") != std::string::npos);
+        CHECK_THROWS_AS(readCaseParticles<2>(c.dir(), "0", renamed), InputError);  // the utilities' read
+        CHECK_NOTHROW(readCaseParticles<2>(c.dir(), "0", s.physics));
+    }
     // a particle far outside the box and its walls, and a non-finite value, in a file
     back.position[0][0] = 1e3;
     CHECK(message(s.generate, s.schemes, s.physics).find("lies outside the domain") != std::string::npos);
@@ -249,6 +266,35 @@ TEST_CASE("timeName gives OpenFOAM-like directory names", "[unit][io]") {
     CHECK(timeName(0.05) == "0.05");
     CHECK(timeName(0.1 + 0.2) == "0.3");
     CHECK(timeName(1.25) == "1.25");
+    // more digits where 6 would give two write times one name (writeInterval 1e-5 at t = 100), as OpenFOAM's
+    // timePrecision grows; never fewer again in the run
+    CHECK(timePrecision(1.0, 0.05) == 6);
+    CHECK(timeName(100.0) == timeName(100.0 - 1e-5));  // both "100" at 6 digits
+    const int digits = timePrecision(100.0, 1e-5);
+    CHECK(digits == 7);
+    CHECK(timeName(100.0 - 1e-5, digits) == "99.99999");
+    CHECK(timeName(100.0 - 2e-5, digits) == "99.99998");
+    CHECK(timeName(100.0, digits) == "100");
+    CHECK(timeName(0.05, digits) == "0.05");
+}
+
+TEST_CASE("CHOLMOD on a matrix that is not positive definite is a solver error, not an unconverged solve", "[unit][pressure]") {
+    const int n = 4;
+    Eigen::SparseMatrix<double> A(n, n);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n; ++i) t.emplace_back(i, i, i == 2 ? -1.0 : 2.0);
+    A.setFromTriplets(t.begin(), t.end());
+    SolutionSettings settings;
+    settings.solver = "CHOLMOD";
+    SymmetricSolver solver(settings);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(n), x = Eigen::VectorXd::Zero(n);
+    CHECK_THROWS_AS(solver.solve(A, b, x), SolverError);
+    t.clear();
+    for (int i = 0; i < n; ++i) t.emplace_back(i, i, 2.0);
+    A.setFromTriplets(t.begin(), t.end());
+    const SolveResult r = solver.solve(A, b, x);
+    CHECK(r.converged);
+    CHECK(std::abs(x[2] - 0.5) < 1e-14);
 }
 
 TEST_CASE("PPE matrix Eqs. (10)/(13) is symmetric and positive definite", "[unit][pressure]") {

@@ -26,6 +26,26 @@ MpsConstants constants(int D, double l0) {
     c.l0 = l0, c.reG = c.reL = kl.re, c.n0G = c.n0L = kl.n0, c.lambdaL = kl.lambda;
     return c;
 }
+// The largest |a_ij - a_ji| of the pairs of forEachViscousPair (images summed with their signs, per component) over
+// the largest |a_ij|: 0 where every pair is mutual, as the implicit system's symmetry needs.
+template <int D>
+double pairAsymmetry(const Lattice<D>& lat, const MpsConstants& c, const BoxWalls<D>& walls) {
+    std::map<std::pair<int, int>, std::array<double, D>> m;  // sum over i's images of j of a sign, per component
+    for (int i = 0; i < int(lat.x.size()); ++i) {
+        if (lat.kind[i] != fluidKind) continue;
+        forEachViscousPair(i, lat.view, c, walls, ViscosityMean::harmonic, [&](int j, const double* sign, double a) {
+            for (int k = 0; k < D; ++k) m[{i, j}][k] += a * sign[k];
+        });
+    }
+    double worst = 0, largest = 0;
+    for (const auto& [ij, v] : m)
+        for (int k = 0; k < D; ++k) {
+            const auto back = m.find({ij.second, ij.first});
+            const double other = back == m.end() ? 0.0 : back->second[k];
+            worst = std::max(worst, std::abs(v[k] - other)), largest = std::max(largest, std::abs(v[k]));
+        }
+    return largest > 0 ? worst / largest : 0.0;
+}
 } // namespace
 
 TEST_CASE("the pair viscosity of Eq. (4): harmonic (the paper) and arithmetic means", "[unit][viscosity]") {
@@ -146,24 +166,26 @@ TEST_CASE("mirror images in a box narrower than two Laplacian radii: the pairs s
     walls.lower[0] = -0.5 * l0, walls.upper[0] = 3.5 * l0, walls.lower[1] = -0.5 * l0, walls.upper[1] = 15.5 * l0;
     walls.tangentialSign[0][0] = walls.tangentialSign[0][1] = -1;  // no-slip sides
     walls.tangentialSign[1][0] = walls.tangentialSign[1][1] = 1;   // free-slip bottom and top
-    std::map<std::pair<int, int>, std::array<double, D>> m;  // sum over i's images of j of a sign, per component
     int imagesOfBoth = 0;
-    for (int i = 0; i < int(lat.x.size()); ++i) {
-        if (lat.kind[i] != fluidKind) continue;
-        forEachViscousPair(i, lat.view, c, walls, ViscosityMean::harmonic, [&](int j, const double* sign, double a) {
-            for (int k = 0; k < D; ++k) m[{i, j}][k] += a * sign[k];
-        });
-        imagesOfBoth += lat.x[i][0] - walls.lower[0] < c.reL && walls.upper[0] - lat.x[i][0] < c.reL;
-    }
+    for (int i = 0; i < int(lat.x.size()); ++i)
+        imagesOfBoth += lat.kind[i] == fluidKind && lat.x[i][0] - walls.lower[0] < c.reL && walls.upper[0] - lat.x[i][0] < c.reL;
     CHECK(imagesOfBoth > 0);
-    double worst = 0, largest = 0;
-    for (const auto& [ij, v] : m)
-        for (int k = 0; k < D; ++k) {
-            const auto back = m.find({ij.second, ij.first});
-            const double other = back == m.end() ? 0.0 : back->second[k];
-            worst = std::max(worst, std::abs(v[k] - other)), largest = std::max(largest, std::abs(v[k]));
-        }
-    CHECK(worst <= 1e-12 * largest);
+    CHECK(pairAsymmetry(lat, c, walls) <= 1e-12);
+}
+
+TEST_CASE("mirror images: a particle that has crossed a wall plane keeps the pairs mutual", "[unit][viscosity]") {
+    // A fluid particle 1 l0 beyond the lower plane (collision pushes such a particle back a step later) found images
+    // of particles up to re + 1 l0 from the wall, which do not look for images: the implicit system was not symmetric.
+    constexpr int D = 2;
+    const double l0 = 0.05;
+    Lattice<D> lat(16, l0, 3.1 * l0, 0.05);
+    BoxWalls<D> walls;
+    for (int k = 0; k < D; ++k)
+        walls.lower[k] = -0.5 * l0, walls.upper[k] = 15.5 * l0, walls.tangentialSign[k][0] = walls.tangentialSign[k][1] = -1;
+    const int crossed = 8 * 16;  // column 0, row 8
+    lat.x[crossed][0] = walls.lower[0] - 1.0 * l0;
+    lat.refresh();
+    CHECK(pairAsymmetry(lat, constants(D, l0), walls) <= 1e-12);
 }
 
 // viscosity.stress: full (models/ViscousStress.hpp). The velocity gradient with the corrective matrix is exact for

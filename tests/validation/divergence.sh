@@ -54,6 +54,19 @@ import csv, sys
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if abs(float(r["time"]) - float(sys.argv[2])) <= 1e-6 * max(1.0, float(sys.argv[2]))]
 sys.exit(0 if not rows or float(rows[-1]["max_speed"]) <= float(rows[-1]["speed_bound"]) else 1)
 PY
+  # its run state is of its own time: the next write and each function's next evaluation come after it, within one
+  # interval (a restart from it would otherwise skip a write time and keep the failed run's rows)
+  python3 - "$good/uniform/time" "$c/system/controlDict" <<'PY' || fail "$1: the last good state's uniform/time is not of its time"
+import re, sys
+state = open(sys.argv[1]).read()
+t = float(re.search(r"^time: (\S+)", state, re.M).group(1))
+nxt = float(re.search(r"^nextWrite: (\S+)", state, re.M).group(1))
+wi = float(re.search(r"^writeInterval: (\S+)", state, re.M).group(1))
+ok = t < nxt <= t + wi * (1 + 1e-9)
+for m in re.finditer(r"nextTime: (\S+)", state):
+    ok = ok and t < float(m.group(1)) <= t + 0.01 * (1 + 1e-9)  # the template's bubbles function, every 0.01 s
+sys.exit(0 if ok else 1)
+PY
   # the run's summary is written after a failure too, saying so (not an earlier run's file)
   tail -n 1 "$c/postProcessing/solverPerformance.csv" 2>/dev/null | grep -q ',failed$' ||
     fail "$1: postProcessing/solverPerformance.csv does not record the failed run"

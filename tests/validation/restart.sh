@@ -4,7 +4,7 @@
 #  B  run to t = 0.1 (a write time), then startFrom: latestTime with endTime 0.4;
 #  C  a run stopped by SIGTERM part-way (it writes the current time, the bubbles' interface.vtp too, and exits 0),
 #     then restarted;
-#  D  a run told to stop by editing controlDict (stopAt: writeNow), and one whose writeInterval and endTime are
+#  D  a run told to stop by editing controlDict (stopAt: writeNow; a start with it left there is refused), and one whose writeInterval and endTime are
 #     edited during the run;
 #  E  a restart that finds an incomplete latest time directory (no particles.vtu) skips it and says so;
 #  F  A and B again with implicit viscosity, whose pressure predictor carries the last step's pressure
@@ -12,7 +12,8 @@
 #  G  mmpsGenerate again in a case that has run, then a fresh run;
 #  H  damBreak2D (a free surface) stopped at two write times and restarted;
 #  I  A and B again with the extrapolated CG start (mpsSolution pressure.initialGuess);
-#  J  a restart from an earlier startTime keeps what it supersedes (time directories, in-run CSV rows).
+#  J  a restart from an earlier startTime keeps what it supersedes (time directories, in-run CSV rows);
+#  K  a second run from 0 after one that wrote its start state (restState: equilibrium) starts afresh.
 # B and C must reproduce A, and F's restart its uninterrupted run, bit for bit at t = 0.4: every particle array,
 # and the bubbles and stability CSVs.
 #   restart.sh SOURCE_ROOT WORK_DIR
@@ -90,8 +91,12 @@ grep -q "Stopped by stopAt: writeNow" "$work/D/log.1" || fail "D: the writeNow e
 [ -f "$work/D/0.4/particles.vtu" ] && fail "D: the run went on to endTime despite writeNow"
 stoppedD=$(ls "$work/D" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
 [ -s "$work/D/postProcessing/bubbles/$stoppedD/interface.vtp" ] || fail "D: no postProcessing/bubbles/$stoppedD/interface.vtp at the writeNow stop"
-set_entry "$work/D" stopAt endTime
+grep -q "and stopAt: endTime in system/controlDict" "$work/D/log.1" || fail "D: the stop hint does not name stopAt: endTime"
+# a restart with the writeNow left in controlDict is refused before it changes anything
 set_entry "$work/D" startFrom latestTime
+mmpsSolver -case "$work/D" > "$work/D/log.refused" 2>&1 && fail "D: a start with stopAt writeNow left in controlDict ran"
+grep -q "stopAt.*set stopAt: endTime to run" "$work/D/log.refused" || fail "D: the stopAt writeNow refusal does not say what to do"
+set_entry "$work/D" stopAt endTime
 mmpsSolver -case "$work/D" > "$work/D/log.2" 2>&1 &
 pid=$!
 for _ in $(seq 600); do grep -q "kernel" "$work/D/log.2" 2>/dev/null && break; sleep 0.05; done
@@ -189,6 +194,24 @@ for f in stability.csv bubbles.csv; do
     fail "J: postProcessing/$f.superseded is not the record of the run before the restart"
 done
 grep -q "kept stability.csv as it was in stability.csv.superseded" "$work/J/log.2" || fail "J: the log does not say where the dropped rows are"
+
+# K: a second run from 0 of a case whose first run wrote its start state (0/uniform/time of step 0, the rest
+# pressure of restState: equilibrium) is a first start again: it takes an edited gravity (the sound speeds follow
+# it) and its energy function takes its own E_0 (a restored unset E_0 made every dissipation rate nan)
+cp -r "$base" "$work/K"
+set_entry "$work/K" endTime 0.02
+set_entry "$work/K" writeInterval 0.01
+printf '  energy: {type: energy, interval: 0.01}\n' >> "$work/K/system/controlDict"
+mmpsSolver -case "$work/K" > "$work/K/log.1" 2>&1 || fail "K: first run failed"
+grep -q "^step: 0$" "$work/K/0/uniform/time" || fail "K: the first run wrote no start state of step 0 in 0/"
+mmpsDictionary -case "$work/K" constant/physicalProperties -entry gravity -set '[0, -1.96]' > /dev/null
+mmpsSolver -case "$work/K" > "$work/K/log.2" 2>&1 || fail "K: second run failed"
+speed() { grep -o "phase liquid is compressible (Eq. 11) with sound speed [0-9.]*" "$1" | awk '{print $NF}'; }
+[ -n "$(speed "$work/K/log.1")" ] && [ "$(speed "$work/K/log.1")" != "$(speed "$work/K/log.2")" ] ||
+  fail "K: the second run kept the first run's sound speed ($(speed "$work/K/log.2")) after gravity changed"
+grep -q "restart at step" "$work/K/log.2" && fail "K: the second run from 0 was taken as a restart"
+grep -qi nan "$work/K/postProcessing/energy.csv" && fail "K: energy.csv holds nan after the second run"
+echo "K (a second first start from 0): sound speed $(speed "$work/K/log.1") -> $(speed "$work/K/log.2") m/s, $(grep -ci nan "$work/K/postProcessing/energy.csv") nan in energy.csv"
 
 echo "$fails failures"
 [ $fails -eq 0 ]

@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FunctionObjects.hpp"
 
 
@@ -37,7 +38,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     std::ostringstream rows;
     BubbleTracker<D> tracker;
     for (const auto& [name, t] : times) {
-        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        const ParticleSet<D> ps = readCaseParticles<D>(caseDir, name, phys);
         auto bubbles = findBubbles<D>(ps, l0, up, s);
         tracker.assign(bubbles);
         rows << bubblesCsvRows<D>(t, bubbles);

@@ -6,6 +6,7 @@
 #include "core/Application.hpp"
 #include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FieldAnalysis.hpp"
 
 #include <cstdio>
@@ -22,7 +23,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     rows.precision(10);
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [name, t] : times) {
-        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        const ParticleSet<D> ps = readCaseParticles<D>(caseDir, name, phys);
         const DensityProfile p = densityProfile<D>(ps, phys, g, bin);
         for (std::size_t b = 0; b < p.height.size(); ++b)
             rows << t << ',' << p.height[b] << ',' << p.density[b] << ',' << p.separated[b] << ',' << p.particles[b] << '\n';

@@ -7,6 +7,7 @@
 #include "core/Application.hpp"
 #include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FieldAnalysis.hpp"
 
 #include <cmath>
@@ -21,7 +22,7 @@ template <int D>
 int run(const std::string& caseDir, const Arguments& args, const PhysicalProperties& phys, const GenerateSettings& g) {
     std::ostringstream rows;
     const auto energyAt = [&](const std::string& name) {
-        return mechanicalEnergy<D>(readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string()), phys, g);
+        return mechanicalEnergy<D>(readCaseParticles<D>(caseDir, name, phys), phys, g);
     };
     const auto first = selectTimes(caseDir, "").front();
     const double e0 = energyAt(first.first).total;

@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FieldAnalysis.hpp"
 #include "postProcessing/FunctionObjects.hpp"
 
@@ -40,7 +41,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     BubbleTracker<D> tracker;
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [name, t] : times) {
-        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / name / "particles.vtu").string());
+        const ParticleSet<D> ps = readCaseParticles<D>(caseDir, name, phys);
         auto bubbles = findBubbles<D>(ps, l0, upwardDirection<D>(phys), s);
         tracker.assign(bubbles);
         const std::vector<PressureJump> jumps = pressureJumps<D>(ps, bubbles, phys, s.phase, l0, band);

@@ -6,6 +6,7 @@
 #include "core/Error.hpp"
 #include "output/CsvFile.hpp"
 #include "output/ParticleIO.hpp"
+#include "preprocessing/ParticleGenerator.hpp"
 #include "postProcessing/FieldAnalysis.hpp"
 
 #include <cmath>
@@ -73,7 +74,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     if (D == 3) header += ",z";
     const auto times = selectTimes(caseDir, args.get("-time"));
     for (const auto& [dir, t] : times) {
-        const ParticleSet<D> ps = readParticles<D>((fs::path(caseDir) / dir / "particles.vtu").string());
+        const ParticleSet<D> ps = readCaseParticles<D>(caseDir, dir, phys);
         const SampledFields<D> f = sampleFields<D>(ps, phys, points, re);
         if (dir == times.front().first) {
             for (const auto& n : f.names) header += "," + n;

@@ -627,8 +627,9 @@ DeviceStepReport DeviceStep<D>::advance(double dt, bool reorder) {
             const double* cs = m.soundSpeed.data();
             const int* kd = m.kind.data();
             const int* ph = m.phase.data();
+            const char* in = m.inSystem.data();
             forEachParticle(n, [=] __device__(int i) {
-                if (kd[i] != fluidKind || !(cs[ph[i]] > 0)) return;
+                if (kd[i] != fluidKind || !in[i] || !(cs[ph[i]] > 0)) return;
                 const double beta = tb[ph[i]] / dt;
                 p[i] = (p[i] + beta * pprev[i]) / (1.0 + beta);
             });
