@@ -88,7 +88,16 @@ int solve(const CaseSettings& s) {
     const auto [startName, nameTime] = startDirectory(s);
     const fs::path startDir = fs::path(s.caseDir) / startName;
     ParticleSet<D> ps = readParticles<D>((startDir / "particles.vtu").string());
-    checkParticlesMatchCase<D>(ps, s.generate, s.schemes, s.physics, startName + "/particles.vtu");
+    try {
+        checkParticlesMatchCase<D>(ps, s.generate, s.schemes, s.physics, startName + "/particles.vtu");
+    } catch (const InputError& e) {
+        // A later time directory of an earlier run: mmpsGenerate replaces 0/ only, and latestTime takes that one again.
+        const auto times = listTimes(s.caseDir);
+        if (times.empty() || startName == times.front().first) throw;
+        throw InputError(std::string(e.what()) + "; the start is " + startName + "/ (startFrom: " + s.control.startFrom +
+                         "), an earlier run's time: after mmpsGenerate start with startFrom: firstTime, or run ./Allrun "
+                         "(it cleans the case first)");
+    }
     RunState state;
     const bool haveState = readRunState(startDir.string(), state);
     // A state of step 0 is a first start's own (the start directory it wrote with restState: equilibrium): no

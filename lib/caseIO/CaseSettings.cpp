@@ -20,6 +20,15 @@ int PhysicalProperties::phaseIndex(const std::string& name) const {
 
 namespace {
 
+// The message for a phase name that constant/physicalProperties does not list: the list, and the near name.
+std::string unknownPhase(const PhysicalProperties& p, const std::string& name) {
+    std::vector<std::string> names;
+    std::string list;
+    for (const Phase& ph : p.phases) names.push_back(ph.name), list += (list.empty() ? "" : ", ") + ph.name;
+    return "unknown phase '" + name + "'" + didYouMean(name, names) + " (the phases of constant/physicalProperties: " +
+           list + ")";
+}
+
 std::string str(double v) {
     std::ostringstream o;
     o << v;
@@ -90,7 +99,7 @@ PhysicalProperties readPhysicalProperties(const std::string& caseDir, int dimens
             pair.phaseB = p.phaseIndex(between[1].asString());
             for (int k = 0; k < 2; ++k)
                 if ((k == 0 ? pair.phaseA : pair.phaseB) < 0)
-                    between[k].fail("unknown phase '" + between[k].asString() + "'; phases are listed under 'phases'");
+                    between[k].fail(unknownPhase(p, between[k].asString()));
             if (pair.phaseA == pair.phaseB) between.fail("expected two different phases");
             for (const SurfaceTensionPair& q : p.surfaceTension)
                 if ((q.phaseA == pair.phaseA && q.phaseB == pair.phaseB) || (q.phaseA == pair.phaseB && q.phaseB == pair.phaseA))
@@ -266,7 +275,7 @@ std::vector<Region> bubbleLattice(const DictEntry& e, const GenerateSettings& g,
     const DictEntry ph = e.at("phase");
     const std::string name = ph.asString();
     const int phase = physics ? physics->phaseIndex(name) : -1;
-    if (physics && phase < 0) ph.fail("unknown phase '" + name + "'; phases are defined in constant/physicalProperties");
+    if (physics && phase < 0) ph.fail(unknownPhase(*physics, name));
     for (Region& r : out) {
         r.phase = phase;
         r.velocity = e.has("velocity") ? vectorOfDim(e.at("velocity"), D, dimName) : std::vector<double>(D, 0.0);
@@ -409,8 +418,9 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
         }
         for (int k = 0; k < g.dimension; ++k)
             if (lo[k] < g.domainMin[k] - tol || hi[k] > g.domainMax[k] + tol)
-                e.fail(std::string("region reaches outside the domain (or into its walls) along ") + axes[k] +
-                       "; keep it inside domain.min/max");
+                e.fail(std::string("region reaches outside the domain (or into its walls) along ") + axes[k] + ": it spans " +
+                       formatNumber(lo[k]) + " to " + formatNumber(hi[k]) + ", the domain " + formatNumber(g.domainMin[k]) +
+                       " to " + formatNumber(g.domainMax[k]) + "; keep it inside domain.min/max");
         r.empty = e.get("empty", false);
         if (r.empty) {
             if (e.has("phase")) e.at("phase").fail("an empty region takes no phase");
@@ -419,7 +429,7 @@ GenerateSettings readGenerateDict(const std::string& caseDir, const PhysicalProp
             const std::string name = ph.asString();
             if (physics) {
                 r.phase = physics->phaseIndex(name);
-                if (r.phase < 0) ph.fail("unknown phase '" + name + "'; phases are defined in constant/physicalProperties");
+                if (r.phase < 0) ph.fail(unknownPhase(*physics, name));
             }
         }
         r.velocity = e.has("velocity") ? vectorOfDim(e.at("velocity"), g.dimension, "the case is " + dimName)
@@ -550,7 +560,7 @@ CaseSettings readCase(const std::string& caseDir) {
         const int k = c.physics.phaseIndex(name);
         if (k < 0)
             throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + name, 0,
-                             "unknown phase '" + name + "'; phases are listed in constant/physicalProperties");
+                             unknownPhase(c.physics, name));
         if (!c.physics.phases[k].compressible)
             throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + name, 0,
                              "phase '" + name + "' is not compressible; set compressible: true for it in "
@@ -559,7 +569,7 @@ CaseSettings readCase(const std::string& caseDir) {
     for (const FunctionObject& f : c.control.functions)
         if (!f.phase.empty() && c.physics.phaseIndex(f.phase) < 0)
             throw InputError("system/controlDict", "functions." + f.name + ".phase", 0,
-                             "unknown phase '" + f.phase + "'; phases are listed in constant/physicalProperties");
+                             unknownPhase(c.physics, f.phase));
     if (c.physics.phases.size() > 8)
         throw InputError("constant/physicalProperties", "phases", 0, "at most 8 phases are supported");
     return c;

@@ -179,19 +179,22 @@ std::string DictEntry::getChoice(const std::string& key, const std::string& def,
     return def;
 }
 
+std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates) {
+    std::string best;
+    int bestD = 1 << 30;
+    for (const auto& a : candidates) {
+        const int d = editDistance(name, a);
+        if (d < bestD) bestD = d, best = a;
+    }
+    return !best.empty() && bestD <= std::max<int>(2, int(name.size()) / 3) ? "; did you mean '" + best + "'?" : "";
+}
+
 void DictEntry::allowKeys(const std::vector<std::string>& allowed) const {
     requireMap();
     for (const auto& kv : node_) {
         const std::string k = keyName(kv.first);
         if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
-        std::string best;
-        int bestD = 1 << 30;
-        for (const auto& a : allowed) {
-            const int d = editDistance(k, a);
-            if (d < bestD) bestD = d, best = a;
-        }
-        std::string msg = "unknown key";
-        if (!best.empty() && bestD <= std::max<int>(2, int(k.size()) / 3)) msg += "; did you mean '" + best + "'?";
+        std::string msg = "unknown key" + didYouMean(k, allowed);
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         msg += " (allowed: " + list + ")";

@@ -74,5 +74,7 @@ std::string formatNumber(double x);
 
 // Edit distance, for "did you mean" hints.
 int editDistance(const std::string& a, const std::string& b);
+// "; did you mean 'x'?" for the candidate nearest `name` where it is near enough to be a misspelling, else "".
+std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates);
 
 } // namespace mmps

@@ -204,6 +204,27 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
         }
     }
 
+    // Wall and dummy particles inside the box (a hand-made obstacle in particles.vtu): they hold the pressure and
+    // the collisions off as walls do, but the viscous wall condition (mirror particles, Eqs. 22-23) is the box
+    // planes' only, so the fluid slips along them without friction.
+    {
+        long inside = 0;
+        std::size_t first = 0;
+        for (std::size_t i = 0; i < ps_.size(); ++i) {
+            if (ps_.kind[i] == fluidKind) continue;
+            bool in = true;
+            for (int k = 0; k < D; ++k)
+                in = in && ps_.position[i][k] > box_.lower[k] + 0.25 * g.spacing && ps_.position[i][k] < box_.upper[k] - 0.25 * g.spacing;
+            if (in && inside++ == 0) first = i;
+        }
+        if (inside > 0)
+            log::warning(std::to_string(inside) + " wall or dummy particles lie inside the domain, away from the box's "
+                         "walls (the first: " + particleDescription(int(first)) + "): they act as walls in the PPE and "
+                         "the collision model, but the viscous wall condition (mirror particles, Eqs. 22-23) applies "
+                         "at the box's planes only, so the fluid meets no friction at them (README, \"Scenes no "
+                         "template covers\")");
+    }
+
     // Surface tension: only between phases that are both present, with sigma > 0.
     const int phases = int(s_.physics.phases.size());
     surfaceTension_.phases = phases;
@@ -1334,6 +1355,18 @@ void SemiImplicitSolver<D>::run() {
                       timeName(ctl.endTime));
         };
         checkTimeNames();
+        {
+            // What the step will be at the start (later the flow's speed can make it smaller through the Courant
+            // limit), and so about what the run costs: the limit that sets it is the setting to change.
+            std::string key;
+            const double dt0 = stableTimeStep(key);
+            const char* rule = key == "maxCapillary" ? " x sqrt(rho l0^3 / (2 pi sigma)) with the lighter phase's density"
+                             : key == "maxDiffusion" ? " x l0^2 / nu of the most viscous phase" : "";
+            if (dt0 > 0)
+                log::info("time step: at most " + formatNumber(dt0) + " s, set by " + key + rule + "; at least " +
+                          formatNumber(std::ceil((ctl.endTime - time_) / dt0)) + " steps to endTime (more where the "
+                          "flow's speed sets a smaller step through maxCourant)");
+        }
         while (true) {
             if (rereadControlDict()) nextWrite = nextWriteAfter(time_);
             checkTimeNames();
@@ -1376,9 +1409,11 @@ void SemiImplicitSolver<D>::run() {
                 simRate = simRate > 0 ? 0.3 * recent + 0.7 * simRate
                                       : (time_ > startTime ? (time_ - startTime) / seconds(wall0, now) : 0.0);
                 const double eta = simRate > 0 ? (ctl.endTime - time_) / simRate : 0;
-                char buf[256];
-                std::snprintf(buf, sizeof buf, "t = %-10.5g dt = %-9.3g PPE %4d it, residual %8.2e   %6.1f steps/s   ETA %s",
-                              time_, dt, lastPpe_.iterations, lastPpe_.residual, rate, formatDuration(eta).c_str());
+                char buf[320];
+                // dt with the controlDict key whose limit set it: what to change to make a run cheaper or safer
+                const std::string dtText = formatNumber(dt) + " (" + dtLimit_ + ")";
+                std::snprintf(buf, sizeof buf, "t = %-10.5g dt = %-22s PPE %4d it, residual %8.2e   %6.1f steps/s   ETA %s",
+                              time_, dtText.c_str(), lastPpe_.iterations, lastPpe_.residual, rate, formatDuration(eta).c_str());
                 log::info(buf);
                 lastLog = now, lastLogSteps = steps_, lastLogTime = time_;
             }

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 StabilityMonitor::StabilityMonitor(const std::string& caseDir, const std::vector<std::string>& phaseNames,
                                    double speedBound, double startTime, long startStep)
-    : phases_(phaseNames), speedBound_(speedBound) {
+    : phases_(phaseNames), speedBound_(speedBound), startTime_(startTime), restart_(startStep > 0) {
     const fs::path file = fs::path(caseDir) / "postProcessing" / "stability.csv";
     file_ = file.string();
     fs::create_directories(file.parent_path());
@@ -169,8 +169,11 @@ std::string StabilityMonitor::overSpeedPhases() const {
 std::vector<std::string> StabilityMonitor::summary() const {
     std::vector<std::string> lines;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "  stability: %ld steps, PPE not converged in %ld; largest speed %.4g m/s (bound %.4g, exceeded in %ld steps)",
-                  records_, ppeFailures_, maxSpeed_, speedBound_, overSpeed_);
+    // a restart's summary is of its own steps (stability.csv holds the steps before it too)
+    char from[64] = "";
+    if (restart_) std::snprintf(from, sizeof from, " of this run (from t = %.6g)", startTime_);
+    std::snprintf(buf, sizeof buf, "  stability: %ld steps%s, PPE not converged in %ld; largest speed %.4g m/s (bound %.4g, exceeded in %ld steps)",
+                  records_, from, ppeFailures_, maxSpeed_, speedBound_, overSpeed_);
     lines.emplace_back(buf);
     if (records_ > 0)
         std::snprintf(buf, sizeof buf, "             smallest particle distance %.3g l0; at most %d stranded particles in one step",

@@ -58,6 +58,8 @@ private:
     std::ofstream out_;
     std::vector<std::string> phases_;
     double speedBound_;
+    double startTime_;
+    bool restart_;  // the summary says its steps are this run's
     std::vector<double> initialVolume_, worstVolumeChange_;
     long records_ = 0, ppeFailures_ = 0, overSpeed_ = 0;
     std::vector<long> overSpeedByPhase_;  // the over-bound steps by the fastest particle's phase

@@ -110,6 +110,10 @@ TEST_CASE("dictionary errors name file, key and what was expected", "[unit][dict
                                                 "regions:\n  - {type: box, min: [0, 0], max: [0.1, 0.2], phase: oil}\n");
         CHECK(contains(e, "key 'regions[0].phase'"));
         CHECK(contains(e, "unknown phase 'oil'"));
+        CHECK(contains(e, "(the phases of constant/physicalProperties: water)"));
+        const std::string near = errorOf(gen, "spacing: 0.02\n" + domain +
+                                                   "regions:\n  - {type: box, min: [0, 0], max: [0.1, 0.2], phase: watr}\n");
+        CHECK(contains(near, "unknown phase 'watr'; did you mean 'water'?"));
     }
     SECTION("wrong shape for the dimension") {
         CHECK(contains(errorOf(gen, "spacing: 0.02\n" + domain + "regions:\n  - {type: sphere, centre: [0.1, 0.1], radius: 0.05, phase: water}\n"),

@@ -81,16 +81,16 @@ add_test(NAME risingBubble3D COMMAND ${run} risingBubble3D 0.05 system/controlDi
 # template shows later (README): at t = 0.1 s the light phase -2.0 % against -5.6 % with 0.01.
 add_test(NAME bubbleSwarm3D COMMAND ${run} bubbleSwarm3D 0.9e-3 system/controlDict:endTime=0.02 --
          "bubbles_start>=27" "bubbles_start<=27" "bubbles_end>=27" "bubbles_end<=27" "particles_lost<=0"
-         "volume_change_heavy<=0.01" "volume_change_light<=0.05" "bubble_volume_change>=-0.10"
-         "bubble_volume_change<=0.10")
+         "volume_change_heavy<=0.01" "volume_change_heavy>=-0.01" "volume_change_light<=0.05"
+         "volume_change_light>=-0.05" "bubble_volume_change>=-0.10" "bubble_volume_change<=0.10")
 # Bubble swarm 2D (36 bubbles, Bo = 12.5) at the template's l0 = 0.25 mm to t = 0.1 s: that the energy budget of
 # Eq. (27) is physical. Checked: R_ED between -50 % and 0 (measured -5.5 % with the template's surfaceTension.repulsion
 # 0.03, 16 s on one core, -4.6 % before it; with the template's
 # earlier gamma = 0.01 the heavy fluid compacted and R_ED was -137 % at 0.09 s), the heavy phase within 1 %
 # (measured +0.08 %), the 36 bubbles found at the start, no fluid particle lost.
 add_test(NAME bubbleSwarm2D COMMAND ${run} bubbleSwarm2D 0.25e-3 system/controlDict:endTime=0.1 --
-         "dissipation_rate_end<=0" "dissipation_rate_end>=-50" "volume_change_heavy<=0.01" "bubbles_start>=36"
-         "bubbles_start<=36" "particles_lost<=0")
+         "dissipation_rate_end<=0" "dissipation_rate_end>=-50" "volume_change_heavy<=0.01" "volume_change_heavy>=-0.01"
+         "bubbles_start>=36" "bubbles_start<=36" "particles_lost<=0")
 # Rayleigh-Taylor instability (He et al. 1999: Atwood 0.5, Re 256) at the template's W/l0 = 50, to t* = 2.5 (t = 0.4 s,
 # 332 steps, 47 s on one thread): the spike's and the bubble's tip heights against He et al.'s curves, in L1 over the
 # run. Measured (2026-12-21): spike 0.046, bubble 0.035 (to t* = 5, the template's run: 0.110 and 0.047; the spike

@@ -187,5 +187,13 @@ expect mmpsSolver controlCharacter constant/physicalProperties - 'gravity: [0, -
 expect_case mmpsSolver vtuHeaderType 0/particles.vtu "corrupt compression header" 'sed -i "s/header_type=\"UInt64\"/headerWtype=\"UInt64\"/" 0/particles.vtu'
 expect_case mmpsSolver vtuEmptyTime 0/particles.vtu "TimeValue" 'sed -i "s/Name=\"TimeValue\" NumberOfTuples=\"1\"/Name=\"TimeValue\" NumberOfTuples=\"0\"/" 0/particles.vtu'
 expect mmpsSolver complexKey system/mpsSchemes - 'reGradient: 2.1\ncollision:\n  enabled: true\n? alpha: 0\n  epsilon: 0.2\n' "a key must be a plain name"
+# a stopAt: writeNow left from stopping a run would stop the next before its first step: refused, nothing changed
+expect_case mmpsSolver stopAtWriteNow system/controlDict "set stopAt: endTime to run" 'mmpsDictionary -case . system/controlDict -entry stopAt -set writeNow'
+# a post-processing utility on particles generated with another phase list (it read their phase indices out of
+# bounds); mmpsDictionary adds the new phase after the others, so the indices of the listed ones stay
+expect_case mmpsEnergy phaseAdded 0/particles.vtu "generated with the phases [water]" "mmpsDictionary -case . constant/physicalProperties -entry phases/oil -set '{rho: 800, mu: 0.01}'"
+order=$(grep -nE '^ +(water|oil):' "$work/bad_phaseAdded/constant/physicalProperties" | cut -d: -f2 | tr -d ' \n')
+[ "$order" = "wateroil" ] && echo "ok   dictionarySetOrder: a new phase goes after the others" ||
+  { echo "FAIL dictionarySetOrder: mmpsDictionary -set put the phases in the order $order"; fails=$((fails + 1)); }
 echo "$fails failures"
 [ $fails -eq 0 ]

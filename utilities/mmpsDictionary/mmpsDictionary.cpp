@@ -278,10 +278,16 @@ int main(int argc, char** argv) {
                 if (close == std::string::npos) throw InputError(file, entry, holder.Mark().line + 1, "cannot locate the map in the file");
                 text = text.substr(0, close - 1) + ", " + parts[missing] + ": " + value + text.substr(close - 1);
             } else {
-                // A block map: a new first line, indented as its first key.
-                const std::size_t firstKey = std::size_t(holder.begin()->first.Mark().pos);
-                const std::size_t start = lineStart(text, firstKey);
-                text = text.substr(0, start) + nestedBlock(parts, missing, firstKey - start, value) + text.substr(start);
+                // A block map: new lines after its last entry, indented as its keys. Last, not first: the order of
+                // a map can matter (the phases of physicalProperties: a particle's phase is its index there).
+                YAML::const_iterator last = holder.begin();
+                for (auto it = holder.begin(); it != holder.end(); ++it) last = it;
+                const std::size_t lastKey = std::size_t(last->first.Mark().pos);
+                const std::size_t column = columnOf(text, lastKey);
+                const std::size_t end = blockEnd(text, lastKey, column, last->second.IsSequence());
+                std::string lines = nestedBlock(parts, missing, column, value);
+                lines.pop_back();  // its newline: the one at `end` closes it
+                text = text.substr(0, end) + "\n" + lines + text.substr(end);
             }
         }
         YAML::Node edited;

@@ -73,22 +73,23 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     std::string header = args.has("-line") ? "time,distance,x,y" : "time,point,x,y";
     if (D == 3) header += ",z";
     const auto times = selectTimes(caseDir, args.get("-time"));
+    // Points that no fluid particle reaches (outside the fluid or the domain) sample NaN: say which, at the first
+    // time it happens, and at how many times (a free surface moves past a probe).
+    int nanTimes = 0;
     for (const auto& [dir, t] : times) {
         const ParticleSet<D> ps = readCaseParticles<D>(caseDir, dir, phys);
         const SampledFields<D> f = sampleFields<D>(ps, phys, points, re);
-        if (dir == times.front().first) {
+        if (dir == times.front().first)
             for (const auto& n : f.names) header += "," + n;
-            // Points that no fluid particle reaches (outside the fluid or the domain) sample NaN: say which.
-            int outside = 0;
-            std::string which;
-            for (std::size_t p = 0; p < points.size(); ++p)
-                if (!f.values[p].empty() && std::isnan(f.values[p][0]) && ++outside <= 5)
-                    which += (which.empty() ? "" : ", ") + std::to_string(p);
-            if (outside > 0)
-                std::printf("--> warning: %d of %zu points (%s%s) have no fluid particle within %g l0 at t = %s: their "
-                            "fields are NaN (outside the fluid or the domain)\n", outside, points.size(), which.c_str(),
-                            outside > 5 ? ", ..." : "", re / l0, dir.c_str());
-        }
+        int outside = 0;
+        std::string which;
+        for (std::size_t p = 0; p < points.size(); ++p)
+            if (!f.values[p].empty() && std::isnan(f.values[p][0]) && ++outside <= 5)
+                which += (which.empty() ? "" : ", ") + std::to_string(p);
+        if (outside > 0 && nanTimes++ == 0)
+            std::printf("--> warning: %d of %zu points (%s%s) have no fluid particle within %g l0 at t = %s: their "
+                        "fields are NaN (outside the fluid or the domain)\n", outside, points.size(), which.c_str(),
+                        outside > 5 ? ", ..." : "", re / l0, dir.c_str());
         for (std::size_t p = 0; p < points.size(); ++p) {
             rows << t << ',' << distance[p];
             for (int k = 0; k < D; ++k) rows << ',' << points[p][k];
@@ -96,6 +97,8 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
             rows << '\n';
         }
     }
+    if (nanTimes > 1)
+        std::printf("--> warning: points sample NaN at %d of the %zu times\n", nanTimes, times.size());
     const std::string file = writePostProcessingCsv(caseDir, name, header, rows.str());
     std::printf("  %zu points, kernel radius %g l0, %zu times: wrote %s\n", points.size(), re / l0, times.size(), file.c_str());
     return 0;

@@ -11,7 +11,7 @@ swarm_bubbles.png, swarm_density.png (the profile at every time in densityProfil
 the section z = mid-depth under the projection of every bubble particle) and validation.csv (dissipation_rate_end,
 bubbles_start against -bubbles, bubbles_end, the rms distance of the first and last density profiles from the
 separated one, bubble_volume_change (the counted bubbles' total volume, last sample against the first),
-volume_change_<phase> (the largest of stability.csv over the run) and particles_lost (fluid particles of the first
+volume_change_<phase> (the change of largest size in stability.csv over the run, signed) and particles_lost (fluid particles of the first
 written time missing from the last)).
 
 Several cases: -compare DIR1,DIR2,... plots their R_ED(t) in one figure (swarm_dissipation_compare.png in the
@@ -97,7 +97,9 @@ def main():
     stab = mp.read_post_csv(a.case, "stability.csv")
     for c in stab.dtype.names:
         if c.startswith("volume_change_"):
-            table.append((c, float(np.max(np.abs(stab[c]))), 0.0, None))
+            # the change of largest size, with its sign (the log's closing line gives it so: light -2.59 %)
+            col = np.atleast_1d(stab[c])
+            table.append((c, float(col[np.argmax(np.abs(col))]), 0.0, None))
     written = mp.list_times(a.case)
     ids = [mp.read_time(a.case, written[k][1]) for k in (0, -1)]
     fluid_ids = [set(d["id"][d["kind"] == mp.KIND_FLUID].tolist()) for d in ids]
