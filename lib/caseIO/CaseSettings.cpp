@@ -495,11 +495,25 @@ ControlSettings readControlDict(const std::string& caseDir) {
             if (!e.isMap()) e.fail("expected a dictionary {type: bubbles, interval: ...}");
             FunctionObject f;
             f.name = name;
-            if (!e.has("type")) e.fail("key 'type' is required: bubbles, pressureJump or energy");
-            f.type = e.at("type").asChoice({"bubbles", "pressureJump", "energy"});
+            if (!e.has("type")) e.fail("key 'type' is required: bubbles, pressureJump, energy or probes");
+            f.type = e.at("type").asChoice({"bubbles", "pressureJump", "energy", "probes"});
             if (f.type == "energy") e.allowKeys({"type", "interval"});
             else if (f.type == "pressureJump") e.allowKeys({"type", "interval", "phase", "linkDistance", "band"});
+            else if (f.type == "probes") e.allowKeys({"type", "interval", "points", "radius"});
             else e.allowKeys({"type", "interval", "phase", "linkDistance", "smoothingRadius"});
+            if (f.type == "probes") {
+                // the points' dimension and place are checked against generateDict in readCase
+                const DictEntry pts = e.at("points");
+                if (!pts.isSequence() || pts.size() == 0) pts.fail("expected a list of points [[x, y], ...]");
+                for (std::size_t k = 0; k < pts.size(); ++k) {
+                    const DictEntry pt = pts[k];
+                    if (!pt.isSequence()) pt.fail("expected a point [x, y] or [x, y, z]");
+                    std::vector<double> x;
+                    for (std::size_t m = 0; m < pt.size(); ++m) x.push_back(pt[m].asDouble());
+                    f.points.push_back(x);
+                }
+                f.radius = positiveOr(e, "radius", 0.0);
+            }
             f.interval = positive(e, "interval");
             if (e.has("phase")) f.phase = e.at("phase").asString();
             if (f.type != "energy") f.linkDistance = positiveOr(e, "linkDistance", f.linkDistance);  // energy takes no bubbles
@@ -565,6 +579,23 @@ CaseSettings readCase(const std::string& caseDir) {
             throw InputError("system/mpsSchemes", "compressibility.soundSpeed." + name, 0,
                              "phase '" + name + "' is not compressible; set compressible: true for it in "
                              "constant/physicalProperties or remove this entry");
+    }
+    for (const FunctionObject& f : c.control.functions) {
+        if (f.type != "probes") continue;
+        const std::string key = "functions." + f.name + ".points";
+        bool anyInside = false;
+        for (std::size_t k = 0; k < f.points.size(); ++k) {
+            if (int(f.points[k].size()) != c.generate.dimension)
+                throw InputError("system/controlDict", key, 0, "point " + std::to_string(k) + " has " +
+                                 std::to_string(f.points[k].size()) + " coordinates; the case is " +
+                                 std::to_string(c.generate.dimension) + "D");
+            bool in = true;
+            for (int m = 0; m < c.generate.dimension; ++m)
+                in = in && f.points[k][m] >= c.generate.domainMin[m] && f.points[k][m] <= c.generate.domainMax[m];
+            anyInside = anyInside || in;
+        }
+        if (!anyInside)
+            throw InputError("system/controlDict", key, 0, "every point lies outside the domain of system/generateDict");
     }
     for (const FunctionObject& f : c.control.functions)
         if (!f.phase.empty() && c.physics.phaseIndex(f.phase) < 0)

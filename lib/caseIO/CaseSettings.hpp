@@ -14,16 +14,19 @@ enum class BoundaryType { noSlip, freeSlip };
 // objects). Each writes postProcessing/<name>.csv, the same file and columns as the utility of its type.
 struct FunctionObject {
     std::string name;             // the key under functions: also the output file name
-    std::string type;             // bubbles | pressureJump | energy (the computations of mmpsBubbles,
-                                  // mmpsPressureJump, mmpsEnergy)
+    std::string type;             // bubbles | pressureJump | energy | probes (the computations of mmpsBubbles,
+                                  // mmpsPressureJump, mmpsEnergy, mmpsSample -at)
     double interval = 0;          // simulated time between evaluations, > 0
     std::string phase;            // bubbles: the dispersed phase (empty: the lightest)
     double linkDistance = 1.5;    // bubbles: linking distance / l0
     double smoothingRadius = 3.0; // bubbles: phase-field radius / l0
     double band = 4.0;            // pressureJump: the interface band left out of the means / l0
+    std::vector<std::vector<double>> points;  // probes: the points sampled (mmpsSample -at), dimension D each
+    double radius = 0;            // probes: the interpolation kernel's radius / l0 (0: reGradient)
     bool operator==(const FunctionObject& o) const {
         return name == o.name && type == o.type && interval == o.interval && phase == o.phase &&
-               linkDistance == o.linkDistance && smoothingRadius == o.smoothingRadius && band == o.band;
+               linkDistance == o.linkDistance && smoothingRadius == o.smoothingRadius && band == o.band &&
+               points == o.points && radius == o.radius;
     }
 };
 

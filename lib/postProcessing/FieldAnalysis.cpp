@@ -169,13 +169,41 @@ std::string energyCsvRow(double t, const MechanicalEnergy& e, double e0) {
 }
 
 template <int D>
+std::vector<std::string> sampledFieldNames(const PhysicalProperties& phys) {
+    std::vector<std::string> names = {"pressure", "u", "v"};
+    if (D == 3) names.push_back("w");
+    names.push_back("density");
+    for (const Phase& ph : phys.phases) names.push_back("alpha." + ph.name);
+    return names;
+}
+
+template <int D>
+std::string sampleCsvHeader(const PhysicalProperties& phys, bool alongLine) {
+    std::string header = alongLine ? "time,distance,x,y" : "time,point,x,y";
+    if (D == 3) header += ",z";
+    for (const auto& n : sampledFieldNames<D>(phys)) header += "," + n;
+    return header;
+}
+
+template <int D>
+std::string sampleCsvRows(double t, const std::vector<double>& pointColumn, const std::vector<Vec<D>>& points,
+                          const SampledFields<D>& fields) {
+    std::ostringstream rows;
+    rows.precision(10);
+    for (std::size_t p = 0; p < points.size(); ++p) {
+        rows << t << ',' << pointColumn[p];
+        for (int k = 0; k < D; ++k) rows << ',' << points[p][k];
+        for (double x : fields.values[p]) rows << ',' << x;
+        rows << '\n';
+    }
+    return rows.str();
+}
+
+template <int D>
 SampledFields<D> sampleFields(const ParticleSet<D>& ps, const PhysicalProperties& phys, const std::vector<Vec<D>>& points,
                               double re) {
     SampledFields<D> s;
-    s.names = {"pressure", "u", "v"};
-    if (D == 3) s.names.push_back("w");
-    s.names.push_back("density");
-    for (const Phase& ph : phys.phases) s.names.push_back("alpha." + ph.name);
+    s.names = sampledFieldNames<D>(phys);
     const std::size_t fields = s.names.size();
     const auto grid = gridAround(ps, re, points);
     const CellGridView<D> v = grid->view();
@@ -253,6 +281,10 @@ DensityProfile densityProfile(const ParticleSet<D>& ps, const PhysicalProperties
 
 template std::vector<PressureJump> pressureJumps(const ParticleSet<2>&, const std::vector<Bubble<2>>&, const PhysicalProperties&, int, double, double);
 template std::vector<PressureJump> pressureJumps(const ParticleSet<3>&, const std::vector<Bubble<3>>&, const PhysicalProperties&, int, double, double);
+template std::string sampleCsvHeader<2>(const PhysicalProperties&, bool);
+template std::string sampleCsvHeader<3>(const PhysicalProperties&, bool);
+template std::string sampleCsvRows(double, const std::vector<double>&, const std::vector<Vec<2>>&, const SampledFields<2>&);
+template std::string sampleCsvRows(double, const std::vector<double>&, const std::vector<Vec<3>>&, const SampledFields<3>&);
 template SampledFields<2> sampleFields(const ParticleSet<2>&, const PhysicalProperties&, const std::vector<Vec<2>>&, double);
 template SampledFields<3> sampleFields(const ParticleSet<3>&, const PhysicalProperties&, const std::vector<Vec<3>>&, double);
 template MechanicalEnergy mechanicalEnergy(const ParticleSet<2>&, const PhysicalProperties&, const GenerateSettings&);

@@ -43,6 +43,15 @@ struct SampledFields {
 template <int D>
 SampledFields<D> sampleFields(const ParticleSet<D>& ps, const PhysicalProperties& phys, const std::vector<Vec<D>>& points,
                               double re);
+// The sampled fields' names (pressure, u, v(, w), density, alpha.<phase>), and the CSV of mmpsSample and the probes
+// function object: time,point,x,y(,z),<fields> at points (`point` the index; `distance` along a line instead).
+template <int D>
+std::vector<std::string> sampledFieldNames(const PhysicalProperties& phys);
+template <int D>
+std::string sampleCsvHeader(const PhysicalProperties& phys, bool alongLine);
+template <int D>
+std::string sampleCsvRows(double t, const std::vector<double>& pointColumn, const std::vector<Vec<D>>& points,
+                          const SampledFields<D>& fields);
 
 // Mechanical energy of the fluid, m_i = rho_phase l0^D: kinetic sum m |u|^2 / 2, potential sum m |g| h with h the
 // height along -g above the domain's lower side. lowest: the phases perfectly separated and at rest, stacked by

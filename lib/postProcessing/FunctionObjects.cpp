@@ -68,14 +68,24 @@ InRunFunction<D>::InRunFunction(const FunctionObject& f, const CaseSettings& s, 
                                 const FunctionState* restart)
     : f_(f), caseDir_(s.caseDir), physics_(s.physics), generate_(s.generate), l0_(s.generate.spacing),
       up_(upwardDirection<D>(s.physics)) {
-    if (f.type != "energy")
+    if (f.type == "bubbles" || f.type == "pressureJump")
         settings_.phase = dispersedPhase(s.physics, f.phase, "system/controlDict: functions." + f.name + ".phase");
+    if (f.type == "probes") {
+        probeRadius_ = (f.radius > 0 ? f.radius : s.schemes.reGradient) * l0_;
+        for (std::size_t k = 0; k < f.points.size(); ++k) {
+            Vec<D> x;
+            for (int m = 0; m < D; ++m) x[m] = f.points[k][m];
+            probes_.push_back(x), probeIndex_.push_back(double(k));
+        }
+    }
     settings_.linkDistance = f.linkDistance;
     settings_.smoothingRadius = f.smoothingRadius;
     next_ = restart ? restart->nextTime : startTime;
     if (restart) tracker_.restore(restart->tracker), energyReference_ = restart->reference, haveReference_ = restart->haveReference;
-    const char* header = f.type == "energy" ? energyCsvHeader() : f.type == "pressureJump" ? pressureJumpCsvHeader()
-                                                                                           : bubblesCsvHeader();
+    const std::string header = f.type == "energy"         ? std::string(energyCsvHeader())
+                               : f.type == "pressureJump" ? std::string(pressureJumpCsvHeader())
+                               : f.type == "probes"       ? sampleCsvHeader<D>(s.physics, false)
+                                                          : std::string(bubblesCsvHeader());
     // A restart keeps the rows before its next evaluation and continues the file.
     const fs::path file = fs::path(caseDir_) / "postProcessing" / (f.name + ".csv");
     fs::create_directories(file.parent_path());
@@ -120,7 +130,9 @@ void InRunFunction<D>::execute(const ParticleSet<D>& ps, double time, bool write
     const fs::path file = fs::path(caseDir_) / "postProcessing" / (f_.name + ".csv");
     std::ofstream out(file, std::ios::app);
     std::vector<Bubble<D>> bubbles;
-    if (f_.type == "energy") {
+    if (f_.type == "probes") {
+        out << sampleCsvRows<D>(time, probeIndex_, probes_, sampleFields<D>(ps, physics_, probes_, probeRadius_));
+    } else if (f_.type == "energy") {
         const MechanicalEnergy e = mechanicalEnergy<D>(ps, physics_, generate_);
         if (!haveReference_) energyReference_ = e.total, haveReference_ = true;
         out << energyCsvRow(time, e, energyReference_);

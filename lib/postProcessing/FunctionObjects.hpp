@@ -14,7 +14,8 @@ namespace mmps {
 
 // One function object of controlDict: postProcessing/<name>.csv with the columns of its utility (bubbles:
 // mmpsBubbles, and postProcessing/<name>/<time>/interface.vtp at the solver's write times; pressureJump:
-// mmpsPressureJump; energy: mmpsEnergy, E_0 being the energy at the run's first time).
+// mmpsPressureJump; energy: mmpsEnergy, E_0 being the energy at the run's first time; probes: mmpsSample -at, the
+// fields interpolated from the fluid particles at fixed points).
 template <int D>
 class InRunFunction {
 public:
@@ -42,6 +43,9 @@ private:
     double energyReference_ = 0;
     bool haveReference_ = false;
     BubbleSettings settings_;
+    std::vector<Vec<D>> probes_;     // probes: the points, their index column and the kernel radius
+    std::vector<double> probeIndex_;
+    double probeRadius_ = 0;
     double l0_;
     Vec<D> up_;
     BubbleTracker<D> tracker_;

@@ -81,9 +81,11 @@ expect mmpsSolver startTimeContradiction system/controlDict startTime 0.5 "only 
 expect_case mmpsSolver startTimeMissingDir system/controlDict "no time directory 0.7" 'printf "startFrom: startTime\nstartTime: 0.7\n" >> system/controlDict'
 expect mmpsSolver unknownStopAt system/controlDict stopAt later "key 'stopAt'"
 expect mmpsSolver maxSpeedRatioRange system/controlDict maxSpeedRatio 0.5 "expected 0 (no speed guard)"
-expect mmpsSolver functionUnknownType system/controlDict functions '{f: {type: probes, interval: 0.1}}' "key 'functions.f.type'"
+expect mmpsSolver functionUnknownType system/controlDict functions '{f: {type: forces, interval: 0.1}}' "key 'functions.f.type'"
 expect mmpsSolver functionNoInterval system/controlDict functions '{f: {type: bubbles}}' "key 'functions.f.interval'"
 expect mmpsSolver functionUnknownPhase system/controlDict functions '{f: {type: bubbles, interval: 0.1, phase: oil}}' "unknown phase 'oil'"
+expect mmpsSolver probesDimension system/controlDict functions '{p: {type: probes, interval: 0.1, points: [[0.1, 0.1, 0.1]]}}' "point 0 has 3 coordinates; the case is 2D"
+expect mmpsSolver probesOutside system/controlDict functions '{p: {type: probes, interval: 0.1, points: [[5, 0.1]]}}' "every point lies outside the domain"
 # mpsSolution and mpsSchemes
 expect mmpsSolver toleranceRange system/mpsSolution pressure/tolerance 2 "expected a relative tolerance < 1"
 expect mmpsSolver zeroMaxIter system/mpsSolution pressure/maxIter 0 "expected a positive number of iterations"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # A short two-phase run through every app (label "smoke"; the sanitizer build runs it): risingBubble2D at
 # l0 = 0.04 to t = 0.1 with the bubbles function object and vorticity output, a restart to t = 0.15, then each
-# post-processing utility, and mmpsDictionary's edits of a region. Passes when every app exits 0 and writes its file, and the energy and pressureJump
-# function objects equal their utilities at the written times.
+# post-processing utility, and mmpsDictionary's edits of a region. Passes when every app exits 0 and writes its file, and the energy, pressureJump
+# and probes function objects equal their utilities at the written times.
 #   smoke.sh SOURCE_ROOT WORK_DIR
 set -euo pipefail
 root="$1"; c="$2/smoke"
@@ -19,6 +19,7 @@ functions:
   bubbles: {type: bubbles, interval: 0.01, phase: gas}
   jumpRun: {type: pressureJump, interval: 0.05, phase: gas}
   energyRun: {type: energy, interval: 0.05}
+  probesRun: {type: probes, interval: 0.05, points: [[0.5, 0.5], [0.5, 1.2], [0.05, 0.1]]}
 DICT
 # mmpsDictionary -set adds a missing entry, as foamDictionary's does: into an existing block and as a new block
 # (both the defaults, so the run is the template's).
@@ -44,13 +45,14 @@ mmpsSolver -case "$c" > "$c/log.mmpsSolver.restart"
 mmpsBubbles -case "$c" > "$c/log.mmpsBubbles"
 mmpsPressureJump -case "$c" -phase gas > "$c/log.mmpsPressureJump"
 mmpsSample -case "$c" -line 0.5,0,0.5,2 -name axis > "$c/log.mmpsSample"
+mmpsSample -case "$c" -at "0.5,0.5;0.5,1.2;0.05,0.1" -name probes > "$c/log.mmpsSample.probes"
 mmpsEnergy -case "$c" > "$c/log.mmpsEnergy"
 mmpsDensityProfile -case "$c" -time 0,0.15 > "$c/log.mmpsDensityProfile"
 for f in bubbles pressureJump axis energy densityProfile stability; do
   [ -s "$c/postProcessing/$f.csv" ] || { echo "FAIL: postProcessing/$f.csv missing"; exit 1; }
 done
 # The function objects give what the utilities give at the same times (same code, same columns).
-for pair in "energyRun energy" "jumpRun pressureJump"; do
+for pair in "energyRun energy" "jumpRun pressureJump" "probesRun probes"; do
   set -- $pair
   cmp -s "$c/postProcessing/$1.csv" "$c/postProcessing/$2.csv" || {
     echo "FAIL: postProcessing/$1.csv (function object) differs from $2.csv (utility)"; diff "$c/postProcessing/$1.csv" "$c/postProcessing/$2.csv" | head; exit 1; }

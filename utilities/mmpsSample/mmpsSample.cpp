@@ -68,10 +68,8 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     const double re = args.number("-radius", s.schemes.reGradient) * l0;
     const std::string name = args.get("-name", "sample");
     std::ostringstream rows;
-    rows.precision(10);
     // -line: the distance along it; -at: the point's index in the list
-    std::string header = args.has("-line") ? "time,distance,x,y" : "time,point,x,y";
-    if (D == 3) header += ",z";
+    const std::string header = sampleCsvHeader<D>(phys, args.has("-line"));
     const auto times = selectTimes(caseDir, args.get("-time"));
     // Points that no fluid particle reaches (outside the fluid or the domain) sample NaN: say which, at the first
     // time it happens, and at how many times (a free surface moves past a probe).
@@ -79,8 +77,6 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
     for (const auto& [dir, t] : times) {
         const ParticleSet<D> ps = readCaseParticles<D>(caseDir, dir, phys);
         const SampledFields<D> f = sampleFields<D>(ps, phys, points, re);
-        if (dir == times.front().first)
-            for (const auto& n : f.names) header += "," + n;
         int outside = 0;
         std::string which;
         for (std::size_t p = 0; p < points.size(); ++p)
@@ -90,12 +86,7 @@ int run(const std::string& caseDir, const Arguments& args, const PhysicalPropert
             std::printf("--> warning: %d of %zu points (%s%s) have no fluid particle within %g l0 at t = %s: their "
                         "fields are NaN (outside the fluid or the domain)\n", outside, points.size(), which.c_str(),
                         outside > 5 ? ", ..." : "", re / l0, dir.c_str());
-        for (std::size_t p = 0; p < points.size(); ++p) {
-            rows << t << ',' << distance[p];
-            for (int k = 0; k < D; ++k) rows << ',' << points[p][k];
-            for (double x : f.values[p]) rows << ',' << x;
-            rows << '\n';
-        }
+        rows << sampleCsvRows<D>(t, distance, points, f);
     }
     if (nanTimes > 1)
         std::printf("--> warning: points sample NaN at %d of the %zu times\n", nanTimes, times.size());
