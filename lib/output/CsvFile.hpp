@@ -8,7 +8,9 @@ namespace mmps {
 // Writes caseDir/postProcessing/<name>.csv; returns its path. A failure is a SolverError naming the file.
 // An existing <name>.csv with rows at times that are not written time directories is a function object's in-run
 // record (e.g. the bubbles function's every 0.01 s), which a utility working from the written times cannot
-// recompute: it is kept, the rows go to <name>_writtenTimes.csv instead, and a warning says so.
+// recompute: it is kept, the rows go to <name>_writtenTimes.csv instead, and a warning says so. An existing file
+// with rows at written times that these rows do not cover (a utility's earlier run on all times, this one with
+// -time) is kept too: the rows go to <name>_<first time>[-<last time>].csv.
 std::string writePostProcessingCsv(const std::string& caseDir, const std::string& name, const std::string& header,
                                    const std::string& rows);
 
