@@ -1,5 +1,6 @@
 // mmpsSolver: runs the semi-implicit MPS solver on a case from its first time directory.
 #include "caseIO/CaseSettings.hpp"
+#include "caseIO/Dictionary.hpp"
 #include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -14,6 +15,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
+#include <thread>
+#include <fstream>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -127,6 +131,18 @@ int solve(const CaseSettings& s) {
         std::printf("  backend  cuda (%s)\n  models   %s\n", s.control.backendDevice.c_str(), solver.models().describe().c_str());
     else
         std::printf("  backend  cpu (OpenMP, %d threads)\n  models   %s\n", threads, solver.models().describe().c_str());
+    // A shared machine: OpenMP threads that wait for a core at every parallel loop's barrier make each step slower
+    // than fewer threads would (a user's restart on 2 threads beside another run: 5.8 times slower than on one).
+    if (s.control.backend != "cuda" && threads > 1) {
+        double load = 0;
+        std::ifstream("/proc/loadavg") >> load;
+        const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+        if (load + threads > cores + 0.5)
+            log::warning("the machine's load is " + formatNumber(load) + " on " + std::to_string(cores) + " cores: with " +
+                         std::to_string(threads) + " threads this run shares cores with other work, which slows every "
+                         "step's parallel loops more than fewer threads would; set threads in system/controlDict to "
+                         "the cores that are free");
+    }
     const MpsConstants& c = solver.constants();
     std::printf("  kernel   re = %.3g l0 (n0 = %.6g, N0 = %d), re_lap = %.3g l0 (n0 = %.6g, lambda = %.6g l0^2)\n\n",
                 c.reG / c.l0, c.n0G, c.neighboursG, c.reL / c.l0, c.n0L, c.lambdaL / (c.l0 * c.l0));
