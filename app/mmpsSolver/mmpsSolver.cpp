@@ -33,7 +33,9 @@ void reportIncompleteTimes(const std::string& caseDir) {
         char* end = nullptr;
         std::strtod(name.c_str(), &end);
         if (end != name.c_str() && *end == '\0' && !fs::exists(e.path() / "particles.vtu"))
-            log::warning("skipping the incomplete time directory " + name + "/ (no particles.vtu: a write was interrupted)");
+            log::warning("skipping the incomplete time directory " + name + "/ (no particles.vtu: a write was interrupted" +
+                         (fs::exists(e.path() / "particles.vtu.new") ? "; its particles.vtu.new holds the state it was writing"
+                                                                    : std::string()) + ")");
     }
 }
 

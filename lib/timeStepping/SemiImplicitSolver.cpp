@@ -229,6 +229,9 @@ SemiImplicitSolver<D>::SemiImplicitSolver(const CaseSettings& s, ParticleSet<D> 
     const int phases = int(s_.physics.phases.size());
     surfaceTension_.phases = phases;
     for (const SurfaceTensionPair& st : s_.physics.surfaceTension) {
+        if (!(st.sigma > 0) && phasePresent[st.phaseA] && phasePresent[st.phaseB])
+            log::info("constant/physicalProperties: surfaceTension between " + s_.physics.phases[st.phaseA].name + " and " +
+                      s_.physics.phases[st.phaseB].name + " has sigma 0: no surface tension acts there");
         if (!(st.sigma > 0) || !phasePresent[st.phaseA] || !phasePresent[st.phaseB]) continue;
         surfaceTension_.sigma[st.phaseA * phases + st.phaseB] = st.sigma;
         surfaceTension_.sigma[st.phaseB * phases + st.phaseA] = st.sigma;
@@ -1065,14 +1068,28 @@ RunState SemiImplicitSolver<D>::runState(double time, long step) const {
     return state;
 }
 
+// A time directory's two files, so that they are of one state even where the directory held an earlier run's: the
+// particles (the long write) to particles.vtu.new first, then uniform/time, then the rename that completes the
+// directory (a run killed before it leaves the directory without particles.vtu, which a restart skips).
+template <int D>
+template <class WriteParticles>
+void SemiImplicitSolver<D>::commitTimeDirectory(const std::string& dir, const RunState& state, WriteParticles&& write) const {
+    const fs::path staged = fs::path(dir) / "particles.vtu.new", file = fs::path(dir) / "particles.vtu";
+    write(staged.string());
+    std::error_code ec;
+    fs::remove(file, ec);  // an earlier run's: from here the directory is incomplete until the rename
+    writeRunState(dir, state);
+    fs::rename(staged, file, ec);
+    if (ec) throw SolverError("cannot move '" + staged.string() + "' to '" + file.string() + "': " + ec.message());
+}
+
 // The last good state after a failure: particles and run state only.
 template <int D>
 void SemiImplicitSolver<D>::writeState(const std::string& dir, const ParticleSet<D>& ps, const RunState& state) const {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw SolverError("cannot create '" + dir + "': " + ec.message() + "; earlier results are intact");
-    writeRunState(dir, state);
-    writeParticles<D>((fs::path(dir) / "particles.vtu").string(), ps, state.time);
+    commitTimeDirectory(dir, state, [&](const std::string& file) { writeParticles<D>(file, ps, state.time); });
 }
 
 template <int D>
@@ -1096,7 +1113,6 @@ void SemiImplicitSolver<D>::write() const {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw SolverError("cannot create '" + dir.string() + "': " + ec.message() + "; earlier results are intact");
-    writeRunState(dir.string(), runState(time_, steps_));
     std::vector<double> surface;
     ExtraFields extra = stepFields(surface);
     std::vector<std::vector<double>> vorticity;
@@ -1116,7 +1132,8 @@ void SemiImplicitSolver<D>::write() const {
             if (D == 2) extra["vorticity"] = &vorticity[0];
             else extra["vorticityX"] = &vorticity[0], extra["vorticityY"] = &vorticity[1], extra["vorticityZ"] = &vorticity[2];
         }
-    writeParticles<D>((dir / "particles.vtu").string(), ps_, time_, extra);
+    commitTimeDirectory(dir.string(), runState(time_, steps_),
+                        [&](const std::string& file) { writeParticles<D>(file, ps_, time_, extra); });
     writePvd(s_.caseDir);
 }
 

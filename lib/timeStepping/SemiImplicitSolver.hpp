@@ -134,6 +134,8 @@ private:
     void write() const;
     RunState runState(double time, long step) const;
     void writeState(const std::string& dir, const ParticleSet<D>& ps, const RunState& state) const;
+    template <class WriteParticles>
+    void commitTimeDirectory(const std::string& dir, const RunState& state, WriteParticles&& write) const;
     bool rereadControlDict();
     void checkSpeed(double maxSpeed);
     void executeFunctions(bool writeTime);
