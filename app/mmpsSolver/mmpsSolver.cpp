@@ -11,6 +11,7 @@
 #include "backends/cuda/DeviceStep.hpp"
 #include "timeStepping/SemiImplicitSolver.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -135,15 +136,32 @@ int solve(const CaseSettings& s) {
         std::printf("  backend  cpu (OpenMP, %d threads)\n  models   %s\n", threads, solver.models().describe().c_str());
     // A shared machine: OpenMP threads that wait for a core at every parallel loop's barrier make each step slower
     // than fewer threads would (a user's restart on 2 threads beside another run: 5.8 times slower than on one).
+    // The 1-minute load average only says where to look (it lags: a build just ended reads as load); the cores
+    // busy now are measured from /proc/stat over 0.1 s, while this process sleeps.
     if (s.control.backend != "cuda" && threads > 1) {
         double load = 0;
         std::ifstream("/proc/loadavg") >> load;
         const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-        if (load + threads > cores + 0.5)
-            log::warning("the machine's load is " + formatNumber(load) + " on " + std::to_string(cores) + " cores: with " +
-                         std::to_string(threads) + " threads this run shares cores with other work, which slows every "
-                         "step's parallel loops more than fewer threads would; set threads in system/controlDict to "
-                         "the cores that are free");
+        auto cpuTimes = [](long long& idle, long long& total) {
+            std::ifstream stat("/proc/stat");
+            std::string cpu;
+            stat >> cpu;
+            idle = total = 0;
+            long long v = 0;
+            for (int k = 0; k < 10 && stat >> v; ++k) total += v, idle += (k == 3 || k == 4) ? v : 0;
+        };
+        if (load + threads > cores + 0.5) {
+            long long idle0, total0, idle1, total1;
+            cpuTimes(idle0, total0);
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            cpuTimes(idle1, total1);
+            const double busy = total1 > total0 ? cores * (1.0 - double(idle1 - idle0) / double(total1 - total0)) : 0.0;
+            if (busy > cores - threads + 0.5)
+                log::warning("other work keeps " + formatNumber(std::round(10 * busy) / 10) + " of the machine's " +
+                             std::to_string(cores) + " cores busy: with " + std::to_string(threads) + " threads this run "
+                             "shares cores, which slows every step's parallel loops more than fewer threads would; set "
+                             "threads in system/controlDict to the cores that are free");
+        }
     }
     const MpsConstants& c = solver.constants();
     std::printf("  kernel   re = %.3g l0 (n0 = %.6g, N0 = %d), re_lap = %.3g l0 (n0 = %.6g, lambda = %.6g l0^2)\n\n",
